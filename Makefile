@@ -1,0 +1,184 @@
+# libwise: GNU make build. `make help` lists the targets.
+.DEFAULT_GOAL := all
+.SUFFIXES:
+.DELETE_ON_ERROR:
+
+# The version comes from the public header; the soname from its major number.
+VERSION_H := include/wise/base.h
+MAJOR := $(shell sed -n 's/^\#define WISE_VERSION_MAJOR \([0-9]*\)/\1/p' $(VERSION_H))
+MINOR := $(shell sed -n 's/^\#define WISE_VERSION_MINOR \([0-9]*\)/\1/p' $(VERSION_H))
+PATCH := $(shell sed -n 's/^\#define WISE_VERSION_PATCH \([0-9]*\)/\1/p' $(VERSION_H))
+VERSION := $(MAJOR).$(MINOR).$(PATCH)
+
+PREFIX ?= /usr/local
+LIBDIR ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+BINDIR ?= $(PREFIX)/bin
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+DESTDIR ?=
+
+CC ?= cc
+HOSTCC ?= $(CC)
+BUILD ?= build
+OPT ?= -O2 -g
+WARN := -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+# -ffp-contract=off: no fused multiply-adds, so results do not depend on the compiler's choices.
+BASE_CFLAGS := -std=c11 $(WARN) -ffp-contract=off -Iinclude -Isrc -I$(BUILD)/gen
+SANITIZERS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+SAN_FLAGS := $(if $(SANITIZE),$(SANITIZERS))
+ALL_CFLAGS := $(BASE_CFLAGS) $(OPT) $(SAN_FLAGS) $(CFLAGS)
+LIB_CFLAGS := $(ALL_CFLAGS) -fPIC -fvisibility=hidden
+ALL_LDFLAGS := $(SAN_FLAGS) $(LDFLAGS)
+
+LIB_SRC := $(sort $(wildcard src/core/*.c src/env/*.c src/models/*.c src/analysis/*.c src/io/*.c))
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
+STATIC := $(BUILD)/libwise.a
+SONAME := libwise.so.$(MAJOR)
+SHARED := $(BUILD)/libwise.so.$(VERSION)
+
+TEST_SRC := $(sort $(wildcard tests/test_*.c))
+TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+BENCH_SRC := $(sort $(wildcard bench/*.c))
+BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
+EXAMPLES := $(BUILD)/examples/link_and_step
+
+CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
+CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
+
+.PHONY: all lib examples check test-run header-check symbols-check install-check abi-check \
+        abi-baseline bench run install install-lib install-headers install-pc uninstall clean \
+        help deps-test
+
+all: lib examples
+
+lib: $(STATIC) $(BUILD)/libwise.so
+
+$(BUILD)/obj/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
+
+$(STATIC): $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(SHARED): $(LIB_OBJ) src/libwise.map
+	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--version-script=src/libwise.map -Wl,--no-undefined \
+	    $(ALL_LDFLAGS) -o $@ $(LIB_OBJ) -lm
+
+$(BUILD)/libwise.so: $(SHARED)
+	ln -sf libwise.so.$(VERSION) $(BUILD)/$(SONAME)
+	ln -sf $(SONAME) $@
+
+$(BUILD)/examples/%: examples/%.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) -lm
+
+examples: $(EXAMPLES)
+
+# --- tests -----------------------------------------------------------------------------------
+# CMocka comes from pkg-config; as root on Debian it is installed on the spot.
+deps-test:
+	@if ! command -v pkg-config >/dev/null 2>&1 || ! pkg-config --exists cmocka; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	    echo "CMocka not found: installing libcmocka-dev and pkg-config with apt-get"; \
+	    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q libcmocka-dev pkg-config \
+	      || { echo "error: apt-get could not install libcmocka-dev"; exit 1; }; \
+	  else \
+	    echo "error: CMocka is needed for the tests and was not found with pkg-config."; \
+	    echo "       On Debian/Ubuntu: sudo apt-get install libcmocka-dev pkg-config"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+$(BUILD)/tests/%: tests/%.c tests/testutil.h $(STATIC) | deps-test
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
+
+test-run: $(TEST_BIN)
+	@set -e; for t in $(TEST_BIN); do echo "== $$t"; ./$$t; done
+
+check: deps-test
+	$(MAKE) --no-print-directory test-run
+	@echo "== the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer"
+	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
+	$(MAKE) --no-print-directory header-check symbols-check install-check abi-check
+	@echo "== all checks passed"
+
+# Every public header compiles on its own, as C11 and as C++.
+header-check:
+	@mkdir -p $(BUILD)/hdr
+	@set -e; for h in include/wise/*.h; do \
+	  n=$$(basename $$h .h); printf '#include <wise/%s.h>\n' $$n > $(BUILD)/hdr/$$n.c; \
+	  $(CC) -std=c11 $(WARN) -Iinclude -fsyntax-only $(BUILD)/hdr/$$n.c; \
+	  if command -v c++ >/dev/null 2>&1; then \
+	    c++ -std=c++11 -Wall -Wextra -Wpedantic -Werror -Iinclude -fsyntax-only -x c++ $(BUILD)/hdr/$$n.c; fi; \
+	done; echo "header-check: every public header compiles alone as C11 and C++"
+
+# Nothing exported by accident: the shared library's symbols are exactly the WISE_API functions.
+symbols-check: $(BUILD)/libwise.so
+	@sh tests/check_symbols.sh $(SHARED) include/wise
+
+# Install into a scratch DESTDIR and build an example with nothing but pkg-config.
+install-check: lib
+	@rm -rf $(BUILD)/stage
+	@$(MAKE) --no-print-directory install DESTDIR=$(CURDIR)/$(BUILD)/stage PREFIX=/usr/local >/dev/null
+	@sh tests/check_install.sh $(CURDIR)/$(BUILD)/stage /usr/local examples/link_and_step.c $(BUILD)/stage-example
+
+# The ABI against the committed baseline (abi/libwise.abi); only incompatible changes fail.
+abi-check: $(BUILD)/libwise.so
+	@sh tests/check_abi.sh $(SHARED) abi/libwise.abi abi/suppressions.abignore
+
+abi-baseline: $(BUILD)/libwise.so
+	@mkdir -p abi
+	abidw --no-corpus-path --out-file abi/libwise.abi $(SHARED)
+
+# --- benchmarks, the main job ----------------------------------------------------------------
+# Benchmarks link the static library with malloc wrapped, to count what a step allocates.
+$(BUILD)/bench/%: bench/%.c bench/bench.h $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $< -o $@ $(ALL_LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc \
+	    $(STATIC) -lm
+
+bench: $(BENCH_BIN)
+	@set -e; for b in $(BENCH_BIN); do ./$$b; done
+
+run: $(EXAMPLES)
+	./$(BUILD)/examples/link_and_step
+
+# --- install ---------------------------------------------------------------------------------
+install: install-lib install-headers install-pc
+
+install-lib: lib
+	install -d $(DESTDIR)$(LIBDIR)
+	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
+	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
+	ln -sf libwise.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libwise.so
+
+install-headers:
+	install -d $(DESTDIR)$(INCLUDEDIR)/wise
+	install -m 644 include/wise/*.h $(DESTDIR)$(INCLUDEDIR)/wise/
+
+install-pc:
+	install -d $(DESTDIR)$(PKGCONFIGDIR)
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
+	    -e 's|@VERSION@|$(VERSION)|' wise.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/wise.pc
+
+uninstall:
+	rm -f $(DESTDIR)$(LIBDIR)/libwise.a $(DESTDIR)$(LIBDIR)/libwise.so.$(VERSION) \
+	      $(DESTDIR)$(LIBDIR)/$(SONAME) $(DESTDIR)$(LIBDIR)/libwise.so $(DESTDIR)$(PKGCONFIGDIR)/wise.pc
+	rm -rf $(DESTDIR)$(INCLUDEDIR)/wise
+
+clean:
+	rm -rf $(BUILD)
+
+help:
+	@echo "make            build libwise.a, libwise.so.$(MAJOR) and the examples into $(BUILD)/"
+	@echo "make run        the main job"
+	@echo "make check      all tests, again under ASan+UBSan, headers, exported symbols, install, ABI"
+	@echo "make bench      benchmark programs (they print figures, assert nothing about time)"
+	@echo "make install    library, headers and wise.pc under PREFIX ($(PREFIX)), honours DESTDIR"
+	@echo "make uninstall  remove what install put there"
+	@echo "make clean      remove $(BUILD)/"
+
+-include $(LIB_OBJ:.o=.d)

@@ -1,0 +1,98 @@
+/* libwise: the craft (mass properties, reference geometry, force models, atmosphere).
+ *
+ * A wise_craft is opaque. Build it from a wise_craft_def (start from wise_craft_def_default())
+ * or get the WiSE-8 from wise_wise8_create(). Once states step on it, treat it as read-only:
+ * the step functions only read the craft, so many states on many threads may share one craft,
+ * but wise_craft_set_* must not run while another thread steps with it. */
+#ifndef WISE_CRAFT_H
+#define WISE_CRAFT_H
+
+#include <stddef.h>
+#include "base.h"
+#include "model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct wise_craft wise_craft;
+
+/* The inertia tensor by its six independent entries (thesis eq. 2-23: the off-diagonal entries
+ * of the tensor are -Jxy, -Jxz, -Jyz). */
+typedef struct wise_inertia {
+    double ixx; /* kg m^2 */
+    double iyy; /* kg m^2 */
+    double izz; /* kg m^2 */
+    double jxy; /* product of inertia, integral of x*y dm, kg m^2 */
+    double jxz; /* product of inertia, integral of x*z dm, kg m^2 */
+    double jyz; /* product of inertia, integral of y*z dm, kg m^2 */
+} wise_inertia;
+
+/* Limits of the controls; a trim, a pilot or a schedule keeps within them. */
+typedef struct wise_control_limits {
+    double elevator_min, elevator_max; /* rad */
+    double aileron_min, aileron_max;   /* rad */
+    double rudder_min, rudder_max;     /* rad */
+} wise_control_limits;
+
+/* A craft definition. Append-only; set size with wise_craft_def_default(). */
+typedef struct wise_craft_def {
+    size_t size;                  /* sizeof(wise_craft_def) */
+    double mass;                  /* design (take-off) mass, kg, > 0; a new state starts with it */
+    wise_inertia inertia;         /* inertia tensor about the CG in body axes at t = 0, kg m^2 */
+    wise_inertia inertia_rate;    /* its rate, kg m^2/s: I(t) = I + t*Idot (eq. 2-22 term) */
+    double wing_area;             /* S, m^2 */
+    double chord;                 /* mean aerodynamic chord c, m */
+    double span;                  /* b, m */
+    double float_height;          /* CG height above the water floating at rest at design mass, m;
+                                     H = altitude - float_height (DESIGN: frames) */
+    double quat_gain;             /* K of eq. 2-13, 1/s, >= 0: drives |q| back to 1 */
+    double g;                     /* gravitational acceleration given to the models, m/s^2 */
+    wise_control_limits limits;   /* control deflection limits */
+} wise_craft_def;
+
+/* A definition with safe defaults: 1 kg, unit inertia, zero inertia rate, S = c = b = 1 m,
+ * float_height 0, quat_gain 1 /s, g = g0, controls within +-30 deg. */
+WISE_API wise_craft_def wise_craft_def_default(void);
+
+/* Creates a craft from def (NULL: the defaults) with empty model slots and the ISA atmosphere.
+ * Errors: WISE_E_NULL (out), WISE_E_SIZE, WISE_E_NONFINITE, WISE_E_MASS, WISE_E_INERTIA (not
+ * positive definite), WISE_E_RANGE (negative lengths or gain, g <= 0, min > max), WISE_E_NOMEM.
+ * *out is set to NULL on failure. */
+WISE_API wise_status wise_craft_create(const wise_craft_def *def, wise_craft **out);
+
+/* Destroys a craft and releases the models and atmosphere it owns. NULL is a no-op. */
+WISE_API void wise_craft_destroy(wise_craft *craft);
+
+/* Copies the craft's definition into *out (out->size must be set by the caller, as with
+ * wise_craft_def_default(); fields past it are not written). Errors: WISE_E_NULL, WISE_E_SIZE. */
+WISE_API wise_status wise_craft_get_def(const wise_craft *craft, wise_craft_def *out);
+
+/* Replaces the craft's definition (mass properties, geometry, limits) and keeps its models.
+ * Errors as wise_craft_create; on error the craft is unchanged. */
+WISE_API wise_status wise_craft_set_def(wise_craft *craft, const wise_craft_def *def);
+
+/* Puts a model into a slot; the craft takes ownership (releases it when replaced or destroyed).
+ * model NULL empties the slot (an empty slot contributes nothing). Errors: WISE_E_NULL (craft),
+ * WISE_E_RANGE (slot), WISE_E_SIZE, WISE_E_ARGUMENT (no wrench callback). On error the craft
+ * and the model are unchanged and the caller still owns the model. */
+WISE_API wise_status wise_craft_set_model(wise_craft *craft, wise_slot slot, const wise_model *model);
+
+/* Copies the table of the model in a slot into *out (ownership stays with the craft; do not
+ * release it). An empty slot gives a table with wrench == NULL. Errors: WISE_E_NULL, WISE_E_RANGE. */
+WISE_API wise_status wise_craft_get_model(const wise_craft *craft, wise_slot slot, wise_model *out);
+
+/* Replaces the atmosphere (the craft takes ownership; NULL restores the ISA). Errors:
+ * WISE_E_NULL (craft), WISE_E_SIZE, WISE_E_ARGUMENT (no eval callback). */
+WISE_API wise_status wise_craft_set_atmosphere(wise_craft *craft, const wise_atmosphere *atmosphere);
+
+/* The craft's design mass, kg; NaN if craft is NULL. */
+WISE_API double wise_craft_mass(const wise_craft *craft);
+
+/* The static name of a slot ("aero", "hydro", "prop", "gravity"); "unknown" otherwise. */
+WISE_API const char *wise_slot_name(wise_slot slot);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* WISE_CRAFT_H */

@@ -1,0 +1,133 @@
+/* libwise: force models as callback tables, and the flight condition handed to them.
+ *
+ * A craft has one slot per force model (wise_slot). A model is a wise_model: a table of
+ * function pointers plus a context pointer. Models must be pure functions of the condition
+ * they are given (no hidden state that changes between calls), because trim, linearisation
+ * and the Runge-Kutta stages call them in any order and as often as they like. They write
+ * their result through an output pointer and return a status; anything but WISE_OK (or a
+ * non-finite output) makes the calling step fail with WISE_E_MODEL and leaves the state as it
+ * was. */
+#ifndef WISE_MODEL_H
+#define WISE_MODEL_H
+
+#include <stddef.h>
+#include "base.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The force-model slots of a craft. The total wrench is the sum of the slots. */
+typedef enum wise_slot {
+    WISE_SLOT_AERO = 0,    /* aerodynamics */
+    WISE_SLOT_HYDRO = 1,   /* hydrostatics and hydrodynamics */
+    WISE_SLOT_PROP = 2,    /* propulsion; may also report fuel flow */
+    WISE_SLOT_GRAVITY = 3, /* gravity (weight) */
+    WISE_SLOT_COUNT = 4
+} wise_slot;
+
+/* The flight condition: everything a force model may depend on, computed once per derivative
+ * evaluation by the core (thesis Ch. 3: the "incidence, sideslip and airspeed" and "data bus"
+ * blocks). Append-only: new fields are added at the end, and `size` tells a model how much
+ * the caller filled. Fill one by hand with wise_condition_default() and the setters below, or
+ * from a state with wise_craft_condition(). */
+typedef struct wise_condition {
+    size_t size;            /* sizeof(wise_condition) of the code that filled it */
+    double time;            /* s */
+    wise_vec3 pos_ned;      /* CG position in the local horizon frame, m (z down; water at z = 0) */
+    wise_vec3 vel_body;     /* u, v, w: CG velocity in body axes, m/s */
+    wise_vec3 rates_body;   /* p, q, r: angular velocity in body axes, rad/s */
+    wise_quat quat;         /* attitude, unit quaternion */
+    wise_euler euler;       /* attitude as Euler angles, rad (eq. 2-16) */
+    wise_mat3 dcm;          /* C_bh: local horizon -> body (eq. 2-15) */
+    wise_vec3 vel_ned;      /* CG velocity in the local horizon frame, m/s */
+    double airspeed;        /* V = |vel_body| (no wind), m/s */
+    double alpha;           /* angle of attack atan2(w, u), rad (eq. 2-10); 0 at V = 0 */
+    double beta;            /* sideslip asin(v / V), rad (eq. 2-10); 0 at V = 0 */
+    double altitude;        /* CG height above the calm water surface, -z, m */
+    double height;          /* H: altitude minus the craft's floating CG height, m (DESIGN) */
+    wise_air air;           /* the atmosphere at the CG */
+    double mach;            /* V / speed of sound */
+    double g;               /* gravitational acceleration, m/s^2 */
+    double mass;            /* kg */
+    wise_controls controls; /* the controls in force */
+} wise_condition;
+
+/* A force model: a callback table plus its context. Fill it with wise_model_default() (all
+ * NULL) before setting the fields, or get one from a built-in constructor.
+ * - wrench: required. Writes the model's force and moment (body axes, about the CG) to *out.
+ * - fuel_flow: optional (propulsion). Writes the fuel mass flow, kg/s, >= 0, to *out.
+ * - release: optional. Called once with ctx when the model is released (wise_model_release,
+ *   or when the craft that owns it is destroyed or the slot is replaced).
+ * Each callback receives ctx first and returns WISE_OK or a negative status. */
+typedef struct wise_model {
+    size_t size;      /* sizeof(wise_model) */
+    const char *name; /* a short static name for messages, may be NULL */
+    void *ctx;        /* passed first to every callback */
+    wise_status (*wrench)(void *ctx, const wise_condition *cond, wise_wrench *out);
+    wise_status (*fuel_flow)(void *ctx, const wise_condition *cond, double *out);
+    void (*release)(void *ctx);
+} wise_model;
+
+/* An atmosphere: air properties by altitude above the water surface (m). */
+typedef struct wise_atmosphere {
+    size_t size;      /* sizeof(wise_atmosphere) */
+    const char *name; /* a short static name, may be NULL */
+    void *ctx;        /* passed first to eval and release */
+    wise_status (*eval)(void *ctx, double altitude, wise_air *out);
+    void (*release)(void *ctx);
+} wise_atmosphere;
+
+/* An empty model table: size set, every pointer NULL. */
+WISE_API wise_model wise_model_default(void);
+
+/* An empty atmosphere table: size set, every pointer NULL. */
+WISE_API wise_atmosphere wise_atmosphere_default(void);
+
+/* Evaluates one model alone for a condition: its wrench (N, N m) into *out, and its fuel flow
+ * (kg/s; 0 if it has none) into *fuel_flow if that is not NULL. Errors: WISE_E_NULL,
+ * WISE_E_SIZE (unknown struct size), WISE_E_ARGUMENT (no wrench callback), the model's own
+ * status, WISE_E_MODEL (non-finite output). *out is written only on success. */
+WISE_API wise_status wise_model_eval(const wise_model *model, const wise_condition *cond,
+                                     wise_wrench *out, double *fuel_flow);
+
+/* Calls the model's release callback (if any) and clears the table. NULL is a no-op. */
+WISE_API void wise_model_release(wise_model *model);
+
+/* The built-in gravity model: weight m*g along the local vertical, through the CG, in body axes
+ * (eqs. 2-31, 2-32), using the condition's mass, g and DCM. No context; release is a no-op. */
+WISE_API wise_model wise_model_gravity(void);
+
+/* Standard gravitational acceleration g0, m/s^2 (thesis section 2.9). */
+#define WISE_G0 9.80665
+
+/* ISA troposphere at a geometric altitude above mean sea level (m): temperature, pressure,
+ * density, speed of sound. Valid from -1000 m to 11000 m; errors: WISE_E_NULL, WISE_E_NONFINITE,
+ * WISE_E_RANGE (outside that band). */
+WISE_API wise_status wise_isa(double altitude, wise_air *out);
+
+/* The ISA troposphere as an atmosphere model (the default of a new craft). */
+WISE_API wise_atmosphere wise_atmosphere_isa(void);
+
+/* The thesis' constant sea-level atmosphere (section 2.8: 288.15 K, 101325 Pa, 1.225 kg/m^3,
+ * 340.29 m/s) at every altitude. */
+WISE_API wise_atmosphere wise_atmosphere_sea_level(void);
+
+/* A condition at rest: size set, time 0, at the origin, level, zero velocity and rates, ISA sea
+ * level air, g = g0, mass 1 kg, zero controls, all derived fields consistent. */
+WISE_API wise_condition wise_condition_default(void);
+
+/* Sets the air-relative velocity from airspeed (m/s, >= 0), alpha and beta (rad) through
+ * eq. 2-9, and updates vel_body, vel_ned, airspeed, alpha, beta and mach consistently.
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (V < 0, |alpha| > pi, |beta| > pi/2). */
+WISE_API wise_status wise_condition_set_air(wise_condition *cond, double airspeed, double alpha,
+                                            double beta);
+
+/* Sets the attitude from Euler angles (rad) and updates quat, dcm, euler and vel_ned
+ * consistently. Errors: WISE_E_NULL, WISE_E_NONFINITE. */
+WISE_API wise_status wise_condition_set_attitude(wise_condition *cond, wise_euler euler);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* WISE_MODEL_H */

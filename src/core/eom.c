@@ -1,0 +1,200 @@
+/* The equations of motion (thesis section 2.3, Appendix A) and the force query. */
+#include <math.h>
+#include <string.h>
+#include "internal.h"
+#include "rotation.h"
+#include "vec.h"
+
+wise_status wisei_condition(const wise_craft *craft, double t, const double *y,
+                            const wise_controls *u, wise_condition *c)
+{
+    wise_quat q = {y[Y_Q0], y[Y_Q0 + 1], y[Y_Q0 + 2], y[Y_Q0 + 3]};
+    wise_vec3 v = v3(y[Y_U], y[Y_U + 1], y[Y_U + 2]);
+    wise_status st;
+    double V;
+    if (!isfinite(t) || !wisei_all_finite(y, WISE_STATE_DIM)) return WISE_E_NONFINITE;
+    if (wisei_quat_normalize(&q) == 0.0) return WISE_E_RANGE;
+    c->size = sizeof *c;
+    c->time = t;
+    c->pos_ned = v3(y[Y_X], y[Y_X + 1], y[Y_X + 2]);
+    c->vel_body = v;
+    c->rates_body = v3(y[Y_P], y[Y_P + 1], y[Y_P + 2]);
+    c->quat = q;
+    wisei_dcm_from_quat(&q, &c->dcm);
+    wisei_euler_from_dcm(&c->dcm, &c->euler);
+    c->vel_ned = m3_tmul(&c->dcm, v);
+    /* eq. 2-10 with atan2, so that alpha is defined in all four quadrants and is 0 at rest. */
+    V = v3_norm(v);
+    c->airspeed = V;
+    c->alpha = atan2(v.z, v.x);
+    c->beta = V > 0.0 ? asin(fmax(-1.0, fmin(1.0, v.y / V))) : 0.0;
+    c->altitude = -y[Y_X + 2];
+    c->height = c->altitude - craft->def.float_height;
+    st = craft->atmosphere.eval(craft->atmosphere.ctx, c->altitude, &c->air);
+    if (st != WISE_OK) return st;
+    c->mach = c->air.sound_speed > 0.0 ? V / c->air.sound_speed : 0.0;
+    c->g = craft->def.g;
+    c->mass = y[Y_M];
+    c->controls = *u;
+    return WISE_OK;
+}
+
+/* eq. 2-21 and 2-30: the total is the sum of the slots. */
+static wise_status sum_forces(const wise_craft *craft, const wise_condition *c, wise_forces *f)
+{
+    int i;
+    memset(f, 0, sizeof *f);
+    f->size = sizeof *f;
+    for (i = 0; i < WISE_SLOT_COUNT; i++) {
+        const wise_model *m = &craft->slot[i];
+        wise_status st;
+        if (!m->wrench) continue;
+        st = m->wrench(m->ctx, c, &f->slot[i]);
+        if (st != WISE_OK || !wrench_finite(&f->slot[i])) return WISE_E_MODEL;
+        f->total = wrench_add(f->total, f->slot[i]);
+    }
+    if (craft->slot[WISE_SLOT_PROP].fuel_flow) {
+        const wise_model *m = &craft->slot[WISE_SLOT_PROP];
+        wise_status st = m->fuel_flow(m->ctx, c, &f->fuel_flow);
+        if (st != WISE_OK || !isfinite(f->fuel_flow) || f->fuel_flow < 0.0) return WISE_E_MODEL;
+    }
+    return WISE_OK;
+}
+
+static void inertia_at(const wise_craft *craft, double t, wise_mat3 *out)
+{
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            out->m[i][j] = craft->inertia.m[i][j] + t * craft->inertia_rate.m[i][j];
+}
+
+wise_status wisei_eval(const wise_craft *craft, double t, const double *y, const wise_controls *u,
+                       double *ydot, wisei_eval_out *ev)
+{
+    wisei_eval_out local;
+    wisei_eval_out *e = ev ? ev : &local;
+    wise_status st;
+    wise_vec3 v, w, a, h, rhs, wdot, pdot;
+    wise_mat3 inertia, inv;
+    const wise_mat3 *I = &craft->inertia, *Iinv = &craft->inertia_inv;
+    double m, mdot, K, eps;
+    const double *q;
+
+    st = wisei_condition(craft, t, y, u, &e->cond);
+    if (st != WISE_OK) return st;
+    m = y[Y_M];
+    if (!(m > 0.0)) return WISE_E_MASS;
+    st = sum_forces(craft, &e->cond, &e->forces);
+    if (st != WISE_OK) return st;
+    if (!ydot) return WISE_OK;
+
+    if (craft->inertia_varies) {
+        inertia_at(craft, t, &inertia);
+        if (!wisei_mat3_posdef(&inertia) || !wisei_mat3_inverse_sym(&inertia, &inv))
+            return WISE_E_INERTIA;
+        I = &inertia;
+        Iinv = &inv;
+    }
+    v = e->cond.vel_body;
+    w = e->cond.rates_body;
+    mdot = -e->forces.fuel_flow;
+
+    /* eq. 2-20: vdot = (F - mdot*V)/m - omega x V */
+    a = v3_sub(v3_scale(v3_sub(e->forces.total.force, v3_scale(v, mdot)), 1.0 / m), v3_cross(w, v));
+
+    /* eq. 2-24: omegadot = I^-1 (M - omega x (I omega) - Idot omega) */
+    h = m3_mul(I, w);
+    rhs = v3_sub(e->forces.total.moment, v3_cross(w, h));
+    if (craft->inertia_varies) rhs = v3_sub(rhs, m3_mul(&craft->inertia_rate, w));
+    wdot = m3_mul(Iinv, rhs);
+
+    /* Position: the transposed DCM carries the body velocity into the local horizon frame. */
+    pdot = e->cond.vel_ned;
+
+    ydot[Y_X] = pdot.x; ydot[Y_X + 1] = pdot.y; ydot[Y_X + 2] = pdot.z;
+    ydot[Y_U] = a.x; ydot[Y_U + 1] = a.y; ydot[Y_U + 2] = a.z;
+    ydot[Y_P] = wdot.x; ydot[Y_P + 1] = wdot.y; ydot[Y_P + 2] = wdot.z;
+
+    /* eq. 2-13 on the integrated (not normalised) quaternion. With eps = 1 - |q|^2 the
+     * correcting term must be +K*eps*q to pull |q| back to 1 (Stevens & Lewis, eq. 1.8-17);
+     * the thesis prints it as -K*eps*q with eps defined the other way round. */
+    q = y + Y_Q0;
+    K = craft->def.quat_gain;
+    eps = 1.0 - (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    ydot[Y_Q0 + 0] = 0.5 * (-q[1] * w.x - q[2] * w.y - q[3] * w.z) + K * eps * q[0];
+    ydot[Y_Q0 + 1] = 0.5 * (q[0] * w.x - q[3] * w.y + q[2] * w.z) + K * eps * q[1];
+    ydot[Y_Q0 + 2] = 0.5 * (q[3] * w.x + q[0] * w.y - q[1] * w.z) + K * eps * q[2];
+    ydot[Y_Q0 + 3] = 0.5 * (-q[2] * w.x + q[1] * w.y + q[0] * w.z) + K * eps * q[3];
+
+    ydot[Y_M] = mdot;
+    return WISE_OK;
+}
+
+wise_forces wise_forces_default(void)
+{
+    wise_forces f;
+    memset(&f, 0, sizeof f);
+    f.size = sizeof f;
+    return f;
+}
+
+wise_status wise_craft_condition(const wise_craft *craft, const wise_state *state,
+                                 wise_condition *out)
+{
+    wise_condition c;
+    wise_status st;
+    size_t n;
+    if (!craft || !state || !out) return WISE_E_NULL;
+    n = out->size;
+    if (!wisei_size_ok(n, sizeof(wise_condition), sizeof(wise_condition))) return WISE_E_SIZE;
+    st = wisei_condition(craft, state->time, state->y, &state->controls, &c);
+    if (st != WISE_OK) return st;
+    memcpy(out, &c, n);
+    out->size = n;
+    return WISE_OK;
+}
+
+wise_status wise_craft_forces(const wise_craft *craft, const wise_state *state, wise_forces *out)
+{
+    wisei_eval_out ev;
+    wise_status st;
+    size_t n;
+    if (!craft || !state || !out) return WISE_E_NULL;
+    n = out->size;
+    if (!wisei_size_ok(n, sizeof(wise_forces), sizeof(wise_forces))) return WISE_E_SIZE;
+    st = wisei_eval(craft, state->time, state->y, &state->controls, NULL, &ev);
+    if (st != WISE_OK) return st;
+    memcpy(out, &ev.forces, n);
+    out->size = n;
+    return WISE_OK;
+}
+
+wise_status wise_craft_slot_wrench(const wise_craft *craft, const wise_state *state,
+                                   wise_slot slot, wise_wrench *out)
+{
+    wise_forces f = wise_forces_default();
+    wise_status st;
+    if (!out) return WISE_E_NULL;
+    if ((int)slot < 0 || (int)slot >= WISE_SLOT_COUNT) return WISE_E_RANGE;
+    st = wise_craft_forces(craft, state, &f);
+    if (st != WISE_OK) return st;
+    *out = f.slot[slot];
+    return WISE_OK;
+}
+
+wise_status wise_derivatives(const wise_craft *craft, const wise_state *state, wise_derivative *out)
+{
+    double yd[WISE_STATE_DIM];
+    wise_status st;
+    if (!craft || !state || !out) return WISE_E_NULL;
+    st = wisei_eval(craft, state->time, state->y, &state->controls, yd, NULL);
+    if (st != WISE_OK) return st;
+    out->pos_ned_dot = v3(yd[Y_X], yd[Y_X + 1], yd[Y_X + 2]);
+    out->vel_body_dot = v3(yd[Y_U], yd[Y_U + 1], yd[Y_U + 2]);
+    out->rates_body_dot = v3(yd[Y_P], yd[Y_P + 1], yd[Y_P + 2]);
+    out->quat_dot.q0 = yd[Y_Q0]; out->quat_dot.q1 = yd[Y_Q0 + 1];
+    out->quat_dot.q2 = yd[Y_Q0 + 2]; out->quat_dot.q3 = yd[Y_Q0 + 3];
+    out->mass_dot = yd[Y_M];
+    return WISE_OK;
+}

@@ -1,0 +1,57 @@
+/* The craft and state structs and the core's internal entry points. */
+#ifndef WISE_CORE_INTERNAL_H
+#define WISE_CORE_INTERNAL_H
+
+#include <stddef.h>
+#include "wise/wise.h"
+
+/* Offsets into the integrated vector (see WISE_STATE_DIM). */
+enum { Y_X = 0, Y_U = 3, Y_P = 6, Y_Q0 = 9, Y_M = 13 };
+
+struct wise_state {
+    double time;
+    double y[WISE_STATE_DIM];
+    wise_controls controls;
+};
+
+struct wise_craft {
+    wise_craft_def def;
+    wise_mat3 inertia;      /* tensor of eq. 2-23 at t = 0 */
+    wise_mat3 inertia_rate; /* its rate */
+    wise_mat3 inertia_inv;  /* eqs. 2-25 to 2-27 at t = 0 */
+    int inertia_varies;     /* nonzero rate: the inverse is recomputed at each evaluation */
+    wise_model slot[WISE_SLOT_COUNT];
+    wise_atmosphere atmosphere;
+};
+
+/* A struct's size member is acceptable: at least the first released layout, at most ours. */
+static inline int wisei_size_ok(size_t size, size_t first, size_t current)
+{
+    return size >= first && size <= current;
+}
+
+/* Everything one evaluation of the equations of motion produces. */
+typedef struct wisei_eval_out {
+    wise_condition cond;
+    wise_forces forces;
+} wisei_eval_out;
+
+/* Evaluates the equations of motion at (t, y, controls): ydot (may be NULL: forces only) and,
+ * if ev is not NULL, the condition and forces. Checks y for finiteness. */
+wise_status wisei_eval(const wise_craft *craft, double t, const double *y, const wise_controls *u,
+                       double *ydot, wisei_eval_out *ev);
+
+/* Builds the condition at (t, y, controls). */
+wise_status wisei_condition(const wise_craft *craft, double t, const double *y,
+                            const wise_controls *u, wise_condition *c);
+
+/* Inertia tensor (eq. 2-23) from its entries; positive definiteness (Sylvester); general
+ * inverse (eqs. 2-25 to 2-27). */
+void wisei_inertia_matrix(const wise_inertia *in, wise_mat3 *out);
+int wisei_mat3_posdef(const wise_mat3 *m);
+int wisei_mat3_inverse_sym(const wise_mat3 *m, wise_mat3 *out);
+
+int wisei_controls_valid(const wise_controls *c);
+int wisei_all_finite(const double *v, size_t n);
+
+#endif

@@ -1,0 +1,97 @@
+/* Model tables, the single-model query and hand-built conditions. */
+#include <math.h>
+#include <string.h>
+#include "internal.h"
+#include "rotation.h"
+#include "vec.h"
+
+wise_model wise_model_default(void)
+{
+    wise_model m;
+    memset(&m, 0, sizeof m);
+    m.size = sizeof m;
+    return m;
+}
+
+wise_atmosphere wise_atmosphere_default(void)
+{
+    wise_atmosphere a;
+    memset(&a, 0, sizeof a);
+    a.size = sizeof a;
+    return a;
+}
+
+wise_status wise_model_eval(const wise_model *model, const wise_condition *cond, wise_wrench *out,
+                            double *fuel_flow)
+{
+    wise_wrench w;
+    double ff = 0.0;
+    wise_status st;
+    if (!model || !cond || !out) return WISE_E_NULL;
+    if (!wisei_size_ok(model->size, sizeof(wise_model), sizeof(wise_model)) ||
+        !wisei_size_ok(cond->size, sizeof(wise_condition), sizeof(wise_condition)))
+        return WISE_E_SIZE;
+    if (!model->wrench) return WISE_E_ARGUMENT;
+    st = model->wrench(model->ctx, cond, &w);
+    if (st != WISE_OK) return st;
+    if (!wrench_finite(&w)) return WISE_E_MODEL;
+    if (fuel_flow && model->fuel_flow) {
+        st = model->fuel_flow(model->ctx, cond, &ff);
+        if (st != WISE_OK) return st;
+        if (!isfinite(ff) || ff < 0.0) return WISE_E_MODEL;
+    }
+    *out = w;
+    if (fuel_flow) *fuel_flow = ff;
+    return WISE_OK;
+}
+
+void wise_model_release(wise_model *model)
+{
+    if (!model) return;
+    if (model->release) model->release(model->ctx);
+    *model = wise_model_default();
+}
+
+wise_condition wise_condition_default(void)
+{
+    wise_condition c;
+    memset(&c, 0, sizeof c);
+    c.size = sizeof c;
+    c.quat.q0 = 1.0;
+    c.dcm.m[0][0] = c.dcm.m[1][1] = c.dcm.m[2][2] = 1.0;
+    wise_isa(0.0, &c.air);
+    c.g = WISE_G0;
+    c.mass = 1.0;
+    return c;
+}
+
+static void update_kinematics(wise_condition *c)
+{
+    c->vel_ned = m3_tmul(&c->dcm, c->vel_body);
+    c->mach = c->air.sound_speed > 0.0 ? c->airspeed / c->air.sound_speed : 0.0;
+}
+
+/* eq. 2-9 */
+wise_status wise_condition_set_air(wise_condition *c, double V, double alpha, double beta)
+{
+    if (!c) return WISE_E_NULL;
+    if (!isfinite(V) || !isfinite(alpha) || !isfinite(beta)) return WISE_E_NONFINITE;
+    if (V < 0.0 || fabs(alpha) > WISEI_PI || fabs(beta) > 0.5 * WISEI_PI) return WISE_E_RANGE;
+    c->vel_body = v3(V * cos(alpha) * cos(beta), V * sin(beta), V * sin(alpha) * cos(beta));
+    c->airspeed = V;
+    c->alpha = V > 0.0 ? alpha : 0.0;
+    c->beta = V > 0.0 ? beta : 0.0;
+    update_kinematics(c);
+    return WISE_OK;
+}
+
+wise_status wise_condition_set_attitude(wise_condition *c, wise_euler e)
+{
+    if (!c) return WISE_E_NULL;
+    if (!isfinite(e.phi) || !isfinite(e.theta) || !isfinite(e.psi)) return WISE_E_NONFINITE;
+    wisei_quat_from_euler(&e, &c->quat);
+    wisei_dcm_from_quat(&c->quat, &c->dcm);
+    wisei_euler_from_dcm(&c->dcm, &c->euler);
+    update_kinematics(c);
+    return WISE_OK;
+}

@@ -1,0 +1,75 @@
+/* Shared test helpers: CMocka, tolerance asserts, small craft builders. */
+#ifndef WISE_TESTUTIL_H
+#define WISE_TESTUTIL_H
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <cmocka.h>
+#include <wise/wise.h>
+
+#define TEST_PI 3.14159265358979323846
+#define TEST_DEG (TEST_PI / 180.0)
+
+/* |a - b| <= tol, printing both on failure. */
+#define assert_close(a, b, tol)                                                                    \
+    do {                                                                                           \
+        double a_ = (a), b_ = (b), t_ = (tol);                                                     \
+        if (!(fabs(a_ - b_) <= t_)) fail_msg("%s = %.17g, expected %.17g within %.3g", #a, a_, b_, t_); \
+    } while (0)
+
+#define assert_ok(expr)                                                                            \
+    do {                                                                                           \
+        wise_status s_ = (expr);                                                                   \
+        if (s_ != WISE_OK) fail_msg("%s returned %s", #expr, wise_status_name(s_));               \
+    } while (0)
+
+#define assert_status(expr, want)                                                                  \
+    do {                                                                                           \
+        wise_status s_ = (expr), w_ = (want);                                                      \
+        if (s_ != w_) fail_msg("%s returned %s, expected %s", #expr, wise_status_name(s_),        \
+                               wise_status_name(w_));                                              \
+    } while (0)
+
+static inline wise_vec3 tv3(double x, double y, double z)
+{
+    wise_vec3 v = {x, y, z};
+    return v;
+}
+
+/* A craft with the given mass and principal-axis inertia, no models. */
+static inline wise_craft *make_craft(double mass, double ixx, double iyy, double izz)
+{
+    wise_craft_def d = wise_craft_def_default();
+    wise_craft *c = NULL;
+    d.mass = mass;
+    d.inertia.ixx = ixx;
+    d.inertia.iyy = iyy;
+    d.inertia.izz = izz;
+    assert_int_equal(wise_craft_create(&d, &c), WISE_OK);
+    return c;
+}
+
+static inline wise_state *make_state(const wise_craft *c)
+{
+    wise_state *s = NULL;
+    assert_int_equal(wise_state_create(c, &s), WISE_OK);
+    return s;
+}
+
+/* The body angular momentum I*omega and kinetic energy 0.5*omega.I.omega for a principal-axis
+ * tensor plus products of inertia (eq. 2-23). */
+static inline void rigid_invariants(const wise_inertia *in, wise_vec3 w, double *hmag, double *energy)
+{
+    double hx = in->ixx * w.x - in->jxy * w.y - in->jxz * w.z;
+    double hy = -in->jxy * w.x + in->iyy * w.y - in->jyz * w.z;
+    double hz = -in->jxz * w.x - in->jyz * w.y + in->izz * w.z;
+    *hmag = sqrt(hx * hx + hy * hy + hz * hz);
+    *energy = 0.5 * (w.x * hx + w.y * hy + w.z * hz);
+}
+
+#endif
