@@ -31,7 +31,13 @@ LIB_CFLAGS := $(ALL_CFLAGS) -fPIC -fvisibility=hidden
 ALL_LDFLAGS := $(SAN_FLAGS) $(LDFLAGS)
 
 LIB_SRC := $(sort $(wildcard src/core/*.c src/env/*.c src/models/*.c src/analysis/*.c src/io/*.c))
-LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
+# The WiSE-8's tables, validated and turned into C by tools/datagen at build time.
+DATA_CSV := $(sort $(wildcard data/wise8/*.csv))
+DATAGEN := $(BUILD)/tools/datagen
+DATAGEN_SRC := tools/datagen.c src/io/csv.c src/io/table.c src/io/table_csv.c src/io/units.c \
+               src/io/errinfo.c src/core/status.c
+GEN_C := $(BUILD)/gen/wise8_data.c
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/wise8_data.o
 STATIC := $(BUILD)/libwise.a
 SONAME := libwise.so.$(MAJOR)
 SHARED := $(BUILD)/libwise.so.$(VERSION)
@@ -45,7 +51,7 @@ EXAMPLES := $(BUILD)/examples/link_and_step
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: all lib examples check test-run header-check symbols-check install-check abi-check \
+.PHONY: all lib examples check test-run datagen-check header-check symbols-check install-check abi-check \
         abi-baseline bench run install install-lib install-headers install-pc uninstall clean \
         help deps-test
 
@@ -56,6 +62,18 @@ lib: $(STATIC) $(BUILD)/libwise.so
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(@D)
 	$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
+
+$(DATAGEN): $(DATAGEN_SRC) $(wildcard src/io/*.h) include/wise/table.h include/wise/base.h
+	@mkdir -p $(@D)
+	$(HOSTCC) $(BASE_CFLAGS) -O1 $(DATAGEN_SRC) -o $@ -lm
+
+$(GEN_C): $(DATAGEN) $(DATA_CSV)
+	@mkdir -p $(@D)
+	$(DATAGEN) $@ $(DATA_CSV)
+
+$(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c
+	@mkdir -p $(@D)
+	$(CC) $(LIB_CFLAGS) -c $< -o $@
 
 $(STATIC): $(LIB_OBJ)
 	@rm -f $@
@@ -92,7 +110,7 @@ deps-test:
 
 $(BUILD)/tests/%: tests/%.c tests/testutil.h $(STATIC) | deps-test
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
 
 test-run: $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; ./$$t; done
@@ -101,8 +119,12 @@ check: deps-test
 	$(MAKE) --no-print-directory test-run
 	@echo "== the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer"
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
-	$(MAKE) --no-print-directory header-check symbols-check install-check abi-check
+	$(MAKE) --no-print-directory datagen-check header-check symbols-check install-check abi-check
 	@echo "== all checks passed"
+
+# The data generator refuses malformed files with file, line and reason.
+datagen-check: $(DATAGEN)
+	@sh tests/check_datagen.sh $(DATAGEN) data/wise8
 
 # Every public header compiles on its own, as C11 and as C++.
 header-check:

@@ -7,6 +7,8 @@
 #ifndef WISE_BASE_H
 #define WISE_BASE_H
 
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -121,6 +123,18 @@ typedef struct wise_air {
     double density;     /* kg/m^3 */
     double sound_speed; /* m/s */
 } wise_air;
+
+/* Where and why a file or text was refused: filled by the readers (CSV, scenario files).
+ * Append-only; set size with wise_error_info_default(). */
+typedef struct wise_error_info {
+    size_t size;       /* sizeof(wise_error_info) */
+    char source[256];  /* the file name, or the source name given for a text */
+    long line;         /* 1-based line of the fault, 0 when it is not about one line */
+    char message[256]; /* the reason, one English sentence without a trailing period */
+} wise_error_info;
+
+/* A cleared wise_error_info with size set. */
+WISE_API wise_error_info wise_error_info_default(void);
 
 #ifdef __cplusplus
 }

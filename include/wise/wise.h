@@ -18,5 +18,9 @@
 #include "craft.h"
 #include "state.h"
 #include "sim.h"
+#include "table.h"
+#include "aero.h"
+#include "propulsion.h"
+#include "wise8.h"
 
 #endif /* WISE_WISE_H */

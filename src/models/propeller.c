@@ -1,0 +1,118 @@
+/* Propeller thrust and fuel flow: thesis section 2.7, eqs. 2-41 and 2-42. */
+#include <math.h>
+#include <stdlib.h>
+#include "wise/propulsion.h"
+#include "core/internal.h"
+#include "io/table.h"
+
+typedef struct prop_ctx {
+    wise_propeller_def def; /* table pointers replaced by the owned copies below */
+    wise_table *thrust, *fuel;
+    double p_min;           /* lowest power of the thrust table, W */
+} prop_ctx;
+
+wise_propeller_def wise_propeller_def_default(void)
+{
+    wise_propeller_def d = {0};
+    d.size = sizeof d;
+    d.law = WISE_THRUST_VELOCITY_PROPORTIONAL;
+    d.power_max = 1.0;
+    d.eta_p = 0.8;
+    d.v_static = 1.0;
+    return d;
+}
+
+static double thrust_of(const prop_ctx *p, double V, double power)
+{
+    double pav = power * p->def.power_max, T;
+    if (p->def.law == WISE_THRUST_VELOCITY_PROPORTIONAL)
+        return p->def.eta_p * pav / (V > p->def.v_static ? V : p->def.v_static); /* eq. 2-41 */
+    if (pav >= p->p_min) {
+        T = wisei_table_lookup(p->thrust, V, pav);
+    } else {
+        /* below the table: proportional to power from its lowest column (see propulsion.h) */
+        T = wisei_table_lookup(p->thrust, V, p->p_min) * pav / p->p_min;
+    }
+    return T > 0.0 ? T : 0.0;
+}
+
+static wise_status check_power(const wise_condition *c)
+{
+    double u = c->controls.power;
+    if (!isfinite(u) || !isfinite(c->airspeed)) return WISE_E_NONFINITE;
+    if (u < 0.0 || u > 1.0) return WISE_E_RANGE;
+    return WISE_OK;
+}
+
+static wise_status prop_wrench(void *ctx, const wise_condition *c, wise_wrench *out)
+{
+    const prop_ctx *p = (const prop_ctx *)ctx;
+    wise_status st = check_power(c);
+    double T;
+    if (st != WISE_OK) return st;
+    T = thrust_of(p, c->airspeed, c->controls.power);
+    /* along body x, on a line lT above the CG: M = (0, 0, -lT) x (T, 0, 0) = (0, -T lT, 0),
+     * eq. 2-42 */
+    out->force.x = T;
+    out->force.y = out->force.z = 0.0;
+    out->moment.x = out->moment.z = 0.0;
+    out->moment.y = -T * p->def.thrust_arm;
+    return WISE_OK;
+}
+
+static wise_status prop_fuel(void *ctx, const wise_condition *c, double *out)
+{
+    const prop_ctx *p = (const prop_ctx *)ctx;
+    wise_status st = check_power(c);
+    if (st != WISE_OK) return st;
+    *out = p->fuel ? fmax(0.0, wisei_table_lookup(p->fuel, c->controls.power, 0.0)) : 0.0;
+    return WISE_OK;
+}
+
+static void prop_release(void *ctx)
+{
+    prop_ctx *p = (prop_ctx *)ctx;
+    if (!p) return;
+    wise_table_destroy(p->thrust);
+    wise_table_destroy(p->fuel);
+    free(p);
+}
+
+wise_status wise_model_propeller(const wise_propeller_def *def, wise_model *out)
+{
+    prop_ctx *p;
+    wise_status st = WISE_OK;
+    if (!def || !out) return WISE_E_NULL;
+    if (!wisei_size_ok(def->size, sizeof *def, sizeof *def)) return WISE_E_SIZE;
+    if (def->law != WISE_THRUST_TABLE && def->law != WISE_THRUST_VELOCITY_PROPORTIONAL)
+        return WISE_E_ARGUMENT;
+    if (def->law == WISE_THRUST_TABLE && (!def->thrust || def->thrust->ny < 2)) return WISE_E_ARGUMENT;
+    if (def->fuel && def->fuel->ny != 1) return WISE_E_ARGUMENT;
+    if (!isfinite(def->power_max) || !isfinite(def->eta_p) || !isfinite(def->v_static) ||
+        !isfinite(def->thrust_arm))
+        return WISE_E_NONFINITE;
+    if (!(def->power_max > 0.0) || !(def->v_static > 0.0) || def->eta_p < 0.0 || def->eta_p > 1.0)
+        return WISE_E_RANGE;
+    p = (prop_ctx *)calloc(1, sizeof *p);
+    if (!p) return WISE_E_NOMEM;
+    p->def = *def;
+    if (def->law == WISE_THRUST_TABLE) {
+        st = wisei_table_clone(def->thrust, &p->thrust);
+        if (st == WISE_OK) p->p_min = p->thrust->y[0];
+        if (st == WISE_OK && !(p->p_min > 0.0)) st = WISE_E_RANGE;
+    }
+    if (st == WISE_OK && def->fuel) st = wisei_table_clone(def->fuel, &p->fuel);
+    if (st != WISE_OK) {
+        prop_release(p);
+        return st;
+    }
+    p->def.thrust = p->thrust;
+    p->def.fuel = p->fuel;
+    *out = wise_model_default();
+    out->name = def->law == WISE_THRUST_TABLE ? "propeller-table" : "propeller-velocity-proportional";
+    out->ctx = p;
+    out->wrench = prop_wrench;
+    out->fuel_flow = prop_fuel;
+    out->release = prop_release;
+    return WISE_OK;
+}
