@@ -21,6 +21,7 @@
 #include "table.h"
 #include "aero.h"
 #include "propulsion.h"
+#include "hull.h"
 #include "wise8.h"
 
 #endif /* WISE_WISE_H */

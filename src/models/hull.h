@@ -1,0 +1,31 @@
+/* Hull internals: the mesh and the planing surfaces the stepped-hull builder records. */
+#ifndef WISE_MODELS_HULL_H
+#define WISE_MODELS_HULL_H
+
+#include "wise/hull.h"
+
+/* A planing surface: its keel as a polyline in body axes from the trailing edge (the step, or
+ * the transom) forward, its chine beam and deadrise. */
+typedef struct wisei_planing_surface {
+    int present;
+    int nkeel;
+    wise_vec3 keel[4];
+    double beam;     /* m */
+    double deadrise; /* rad */
+} wisei_planing_surface;
+
+struct wise_hull {
+    size_t nvert, ntri;
+    double *v;             /* 3 * nvert, body axes */
+    int *tri;              /* 3 * ntri */
+    unsigned char *surf;   /* ntri */
+    double volume;
+    wise_vec3 centroid;
+    wisei_planing_surface planing[2]; /* forebody, afterbody */
+};
+
+/* Creates the hull struct from a validated-to-be mesh (copies the arrays). */
+wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const int *s, size_t nt,
+                                 wise_hull **out);
+
+#endif

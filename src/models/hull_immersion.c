@@ -1,0 +1,123 @@
+/* The immersion of a hull: clip at the water plane, integrate by the divergence theorem. */
+#include <math.h>
+#include <string.h>
+#include "hull.h"
+#include "core/internal.h"
+#include "core/vec.h"
+
+typedef struct sums {
+    double vol;
+    wise_vec3 m1;                   /* first moment of volume */
+    double a, ax, ay, axx, ayy, axy; /* waterplane integrals */
+    double wet[WISE_SURFACE_COUNT];
+    wise_vec3 wetm[WISE_SURFACE_COUNT];
+    double xmin[WISE_SURFACE_COUNT], xmax[WISE_SURFACE_COUNT];
+} sums;
+
+/* One immersed triangle (p, q, r) relative to the point on the water plane below the CG.
+ * pb, qb, rb are its body-axis x coordinates, for the wetted length. */
+static void add_triangle(sums *s, wise_vec3 p, wise_vec3 q, wise_vec3 r, int surf,
+                         const wise_mat3 *C, double zc)
+{
+    double d = v3_dot(p, v3_cross(q, r)) / 6.0;
+    wise_vec3 n = v3_scale(v3_cross(v3_sub(q, p), v3_sub(r, p)), 0.5); /* vector area */
+    double area = v3_norm(n);
+    wise_vec3 mpq = v3_scale(v3_add(p, q), 0.5), mqr = v3_scale(v3_add(q, r), 0.5),
+              mrp = v3_scale(v3_add(r, p), 0.5), cen = v3_scale(v3_add(v3_add(p, q), r), 1.0 / 3.0);
+    s->vol += d;
+    s->m1 = v3_add(s->m1, v3_scale(v3_add(v3_add(p, q), r), d / 4.0));
+    /* The lid (outward normal up) carries minus the wetted surface's net vector area; for any
+     * f independent of z, the integral of f over the lid is the sum of f n_z dA over the wetted
+     * triangles (edge-midpoint rule: exact for quadratics). */
+    s->a += n.z;
+    s->ax += n.z * cen.x;
+    s->ay += n.z * cen.y;
+    s->axx += n.z * (mpq.x * mpq.x + mqr.x * mqr.x + mrp.x * mrp.x) / 3.0;
+    s->ayy += n.z * (mpq.y * mpq.y + mqr.y * mqr.y + mrp.y * mrp.y) / 3.0;
+    s->axy += n.z * (mpq.x * mpq.y + mqr.x * mqr.y + mrp.x * mrp.y) / 3.0;
+    if (surf != WISE_SURFACE_NONE) {
+        wise_vec3 cb = m3_mul(C, v3_sub(cen, v3(0, 0, zc)));
+        double xs[3];
+        int k;
+        xs[0] = m3_mul(C, v3_sub(p, v3(0, 0, zc))).x;
+        xs[1] = m3_mul(C, v3_sub(q, v3(0, 0, zc))).x;
+        xs[2] = m3_mul(C, v3_sub(r, v3(0, 0, zc))).x;
+        s->wet[surf] += area;
+        s->wetm[surf] = v3_add(s->wetm[surf], v3_scale(cb, area));
+        for (k = 0; k < 3; k++) {
+            if (xs[k] < s->xmin[surf]) s->xmin[surf] = xs[k];
+            if (xs[k] > s->xmax[surf]) s->xmax[surf] = xs[k];
+        }
+    }
+}
+
+/* The part of a triangle below the water (z >= 0), as a fan of one or two triangles. */
+static void clip_triangle(sums *s, const wise_vec3 *t, int surf, const wise_mat3 *C, double zc)
+{
+    wise_vec3 poly[4];
+    int n = 0, k;
+    for (k = 0; k < 3; k++) {
+        wise_vec3 a = t[k], b = t[(k + 1) % 3];
+        int ina = a.z >= 0.0, inb = b.z >= 0.0;
+        if (ina) poly[n++] = a;
+        if (ina != inb) {
+            double f = a.z / (a.z - b.z);
+            wise_vec3 x = v3_add(a, v3_scale(v3_sub(b, a), f));
+            x.z = 0.0;
+            poly[n++] = x;
+        }
+    }
+    for (k = 1; k + 1 < n; k++) add_triangle(s, poly[0], poly[k], poly[k + 1], surf, C, zc);
+}
+
+wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, wise_immersion *out)
+{
+    sums s;
+    size_t i;
+    int k;
+    size_t n;
+    if (!h || !C || !out) return WISE_E_NULL;
+    n = out->size;
+    if (!wisei_size_ok(n, sizeof(wise_immersion), sizeof(wise_immersion))) return WISE_E_SIZE;
+    if (!v3_finite(pos) || !wisei_all_finite(&C->m[0][0], 9)) return WISE_E_NONFINITE;
+    memset(&s, 0, sizeof s);
+    for (k = 0; k < WISE_SURFACE_COUNT; k++) {
+        s.xmin[k] = INFINITY;
+        s.xmax[k] = -INFINITY;
+    }
+    for (i = 0; i < h->ntri; i++) {
+        wise_vec3 t[3];
+        int j, below = 0;
+        for (j = 0; j < 3; j++) {
+            const double *v = h->v + 3 * h->tri[3 * i + j];
+            t[j] = m3_tmul(C, v3(v[0], v[1], v[2]));
+            t[j].z += pos.z; /* horizontal offsets from the CG, depth below the water */
+            below += t[j].z > 0.0;
+        }
+        if (below == 0) continue;
+        if (below == 3) add_triangle(&s, t[0], t[1], t[2], h->surf[i], C, pos.z);
+        else clip_triangle(&s, t, h->surf[i], C, pos.z);
+    }
+    {
+        wise_immersion im = wise_immersion_default();
+        im.volume = s.vol > 0.0 ? s.vol : 0.0;
+        im.buoyancy_centre = v3(0, 0, 0);
+        if (s.vol > 0.0) im.buoyancy_centre = m3_mul(C, v3_sub(v3_scale(s.m1, 1.0 / s.vol), v3(0, 0, pos.z)));
+        im.waterplane_area = s.a;
+        im.waterplane_x = s.ax;
+        im.waterplane_y = s.ay;
+        im.waterplane_xx = s.axx;
+        im.waterplane_yy = s.ayy;
+        im.waterplane_xy = s.axy;
+        for (k = 0; k < WISE_SURFACE_COUNT; k++) {
+            im.wetted_area[k] = s.wet[k];
+            if (s.wet[k] > 0.0) {
+                im.wetted_centre[k] = v3_scale(s.wetm[k], 1.0 / s.wet[k]);
+                im.wetted_length[k] = s.xmax[k] - s.xmin[k];
+            }
+        }
+        memcpy(out, &im, n);
+        out->size = n;
+    }
+    return WISE_OK;
+}

@@ -1,0 +1,165 @@
+/* Hull meshes: validation (closed, outward) and the total volume. */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include "hull.h"
+#include "core/vec.h"
+
+static int cmp_u64(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Every directed edge i->j must meet exactly one j->i, and no directed edge may repeat. */
+static wise_status check_closed(const int *t, size_t nt, size_t nv)
+{
+    size_t n = 3 * nt, i;
+    uint64_t *e = (uint64_t *)malloc(n * sizeof *e), *r;
+    wise_status st = WISE_OK;
+    if (!e) return WISE_E_NOMEM;
+    for (i = 0; i < nt; i++) {
+        int k;
+        for (k = 0; k < 3; k++) {
+            uint64_t a = (uint64_t)t[3 * i + k], b = (uint64_t)t[3 * i + (k + 1) % 3];
+            e[3 * i + k] = a * nv + b;
+        }
+    }
+    qsort(e, n, sizeof *e, cmp_u64);
+    for (i = 1; i < n && st == WISE_OK; i++)
+        if (e[i] == e[i - 1]) st = WISE_E_ARGUMENT;
+    for (i = 0; i < n && st == WISE_OK; i++) {
+        uint64_t rev = (e[i] % nv) * nv + e[i] / nv;
+        r = (uint64_t *)bsearch(&rev, e, n, sizeof *e, cmp_u64);
+        if (!r) st = WISE_E_ARGUMENT;
+    }
+    free(e);
+    return st;
+}
+
+static wise_vec3 vert(const double *v, int i) { return v3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); }
+
+static size_t find_root(size_t *parent, size_t i)
+{
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+}
+
+/* Each connected body must enclose a positive volume: an inside-out float would otherwise hide
+ * behind a larger hull's volume. */
+static wise_status check_bodies(const double *v, size_t nv, const int *t, size_t nt)
+{
+    size_t *parent = (size_t *)malloc(nv * sizeof *parent), i;
+    double *vol = (double *)calloc(nv, sizeof *vol);
+    wise_status st = WISE_OK;
+    if (!parent || !vol) {
+        free(parent);
+        free(vol);
+        return WISE_E_NOMEM;
+    }
+    for (i = 0; i < nv; i++) parent[i] = i;
+    for (i = 0; i < nt; i++) {
+        size_t a = find_root(parent, (size_t)t[3 * i]), b = find_root(parent, (size_t)t[3 * i + 1]),
+               c = find_root(parent, (size_t)t[3 * i + 2]);
+        parent[b] = a;
+        parent[find_root(parent, c)] = a;
+    }
+    for (i = 0; i < nt; i++) {
+        size_t r = find_root(parent, (size_t)t[3 * i]);
+        wise_vec3 o = vert(v, (int)r), a = v3_sub(vert(v, t[3 * i]), o), b = v3_sub(vert(v, t[3 * i + 1]), o),
+                  c = v3_sub(vert(v, t[3 * i + 2]), o);
+        vol[r] += v3_dot(a, v3_cross(b, c)) / 6.0;
+    }
+    /* a root with triangles has a nonzero sum unless degenerate; unused vertices stay at 0 */
+    for (i = 0; i < nt && st == WISE_OK; i++)
+        if (!(vol[find_root(parent, (size_t)t[3 * i])] > 0.0)) st = WISE_E_ARGUMENT;
+    free(parent);
+    free(vol);
+    return st;
+}
+
+wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const int *s, size_t nt,
+                                 wise_hull **out)
+{
+    wise_hull *h = (wise_hull *)calloc(1, sizeof *h);
+    size_t i;
+    double vol = 0.0;
+    wise_vec3 m = v3(0, 0, 0);
+    if (!h) return WISE_E_NOMEM;
+    h->v = (double *)malloc(3 * nv * sizeof(double));
+    h->tri = (int *)malloc(3 * nt * sizeof(int));
+    h->surf = (unsigned char *)malloc(nt);
+    if (!h->v || !h->tri || !h->surf) {
+        wise_hull_destroy(h);
+        return WISE_E_NOMEM;
+    }
+    memcpy(h->v, v, 3 * nv * sizeof(double));
+    memcpy(h->tri, t, 3 * nt * sizeof(int));
+    for (i = 0; i < nt; i++) h->surf[i] = (unsigned char)(s ? s[i] : WISE_SURFACE_OTHER);
+    h->nvert = nv;
+    h->ntri = nt;
+    /* Relative to the first vertex, to keep the sums well conditioned. */
+    for (i = 0; i < nt; i++) {
+        wise_vec3 o = vert(v, 0), a = v3_sub(vert(v, t[3 * i]), o), b = v3_sub(vert(v, t[3 * i + 1]), o),
+                  c = v3_sub(vert(v, t[3 * i + 2]), o);
+        double d = v3_dot(a, v3_cross(b, c)) / 6.0;
+        vol += d;
+        m = v3_add(m, v3_scale(v3_add(v3_add(a, b), c), d / 4.0));
+    }
+    if (!(vol > 0.0)) {
+        wise_hull_destroy(h);
+        return WISE_E_ARGUMENT;
+    }
+    h->volume = vol;
+    h->centroid = v3_add(vert(v, 0), v3_scale(m, 1.0 / vol));
+    *out = h;
+    return WISE_OK;
+}
+
+wise_status wise_hull_create_mesh(const double *v, size_t nv, const int *t, const int *s, size_t nt,
+                                  wise_hull **out)
+{
+    size_t i;
+    wise_status st;
+    if (!out) return WISE_E_NULL;
+    *out = NULL;
+    if (!v || !t) return WISE_E_NULL;
+    if (nt < 4 || nv < 4 || nv > (1u << 24) || nt > (1u << 24)) return WISE_E_RANGE;
+    for (i = 0; i < 3 * nv; i++)
+        if (!isfinite(v[i])) return WISE_E_NONFINITE;
+    for (i = 0; i < 3 * nt; i++)
+        if (t[i] < 0 || (size_t)t[i] >= nv) return WISE_E_RANGE;
+    if (s)
+        for (i = 0; i < nt; i++)
+            if (s[i] < 0 || s[i] >= WISE_SURFACE_COUNT) return WISE_E_RANGE;
+    st = check_closed(t, nt, nv);
+    if (st == WISE_OK) st = check_bodies(v, nv, t, nt);
+    if (st != WISE_OK) return st;
+    return wisei_hull_from_mesh(v, nv, t, s, nt, out);
+}
+
+void wise_hull_destroy(wise_hull *h)
+{
+    if (!h) return;
+    free(h->v);
+    free(h->tri);
+    free(h->surf);
+    free(h);
+}
+
+wise_status wise_hull_volume(const wise_hull *h, double *volume, wise_vec3 *centroid)
+{
+    if (!h) return WISE_E_NULL;
+    if (volume) *volume = h->volume;
+    if (centroid) *centroid = h->centroid;
+    return WISE_OK;
+}
+
+wise_immersion wise_immersion_default(void)
+{
+    wise_immersion im;
+    memset(&im, 0, sizeof im);
+    im.size = sizeof im;
+    return im;
+}
