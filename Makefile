@@ -18,6 +18,8 @@ PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 DESTDIR ?=
 
 CC ?= cc
+# V=1 shows the full commands
+Q := $(if $(V),,@)
 HOSTCC ?= $(CC)
 BUILD ?= build
 OPT ?= -O2 -g
@@ -52,7 +54,7 @@ CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
 .PHONY: all lib examples check test-run datagen-check header-check symbols-check install-check abi-check \
-        abi-baseline bench run install install-lib install-headers install-pc uninstall clean \
+        abi-baseline bench run hydro-tables hull-report install install-lib install-headers install-pc uninstall clean \
         help deps-test
 
 all: lib examples
@@ -61,35 +63,42 @@ lib: $(STATIC) $(BUILD)/libwise.so
 
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(@D)
-	$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
+	@$(if $(V),:,echo "  CC      $<")
+	$(Q)$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
 
 $(DATAGEN): $(DATAGEN_SRC) $(wildcard src/io/*.h) include/wise/table.h include/wise/base.h
 	@mkdir -p $(@D)
-	$(HOSTCC) $(BASE_CFLAGS) -O1 $(DATAGEN_SRC) -o $@ -lm
+	@$(if $(V),:,echo "  HOSTCC  $@")
+	$(Q)$(HOSTCC) $(BASE_CFLAGS) -O1 $(DATAGEN_SRC) -o $@ -lm
 
 $(GEN_C): $(DATAGEN) $(DATA_CSV)
 	@mkdir -p $(@D)
-	$(DATAGEN) $@ $(DATA_CSV)
+	@$(if $(V),:,echo "  GEN     $@ (from data/wise8/*.csv)")
+	$(Q)$(DATAGEN) $@ $(DATA_CSV)
 
 $(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c
 	@mkdir -p $(@D)
-	$(CC) $(LIB_CFLAGS) -c $< -o $@
+	@$(if $(V),:,echo "  CC      $<")
+	$(Q)$(CC) $(LIB_CFLAGS) -c $< -o $@
 
 $(STATIC): $(LIB_OBJ)
 	@rm -f $@
-	ar rcs $@ $^
+	@$(if $(V),:,echo "  AR      $@")
+	$(Q)ar rcs $@ $^
 
 $(SHARED): $(LIB_OBJ) src/libwise.map
-	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--version-script=src/libwise.map -Wl,--no-undefined \
+	@$(if $(V),:,echo "  LINK    $@")
+	$(Q)$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--version-script=src/libwise.map -Wl,--no-undefined \
 	    $(ALL_LDFLAGS) -o $@ $(LIB_OBJ) -lm
 
 $(BUILD)/libwise.so: $(SHARED)
-	ln -sf libwise.so.$(VERSION) $(BUILD)/$(SONAME)
-	ln -sf $(SONAME) $@
+	$(Q)ln -sf libwise.so.$(VERSION) $(BUILD)/$(SONAME)
+	$(Q)ln -sf $(SONAME) $@
 
 $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) -lm
+	@$(if $(V),:,echo "  LINK    $@")
+	$(Q)$(CC) $(ALL_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) -lm
 
 examples: $(EXAMPLES)
 
@@ -110,7 +119,8 @@ deps-test:
 
 $(BUILD)/tests/%: tests/%.c tests/testutil.h $(STATIC) | deps-test
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
+	@$(if $(V),:,echo "  TEST    $@")
+	$(Q)$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
 
 test-run: $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; ./$$t; done
@@ -163,6 +173,21 @@ $(BUILD)/bench/%: bench/%.c bench/bench.h $(STATIC)
 
 bench: $(BENCH_BIN)
 	@set -e; for b in $(BENCH_BIN); do ./$$b; done
+
+# The WiSE-8's hydrostatic tables from its hull: run after changing data/wise8/hull.csv.
+$(BUILD)/tools/hydrotables: tools/hydrotables.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) -lm
+
+$(BUILD)/tools/hullreport: tools/hullreport.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) -lm
+
+hull-report: $(BUILD)/tools/hullreport
+	@$(BUILD)/tools/hullreport
+
+hydro-tables: $(BUILD)/tools/hydrotables
+	$(BUILD)/tools/hydrotables data/wise8
 
 run: $(EXAMPLES)
 	./$(BUILD)/examples/link_and_step

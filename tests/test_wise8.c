@@ -90,9 +90,12 @@ static void test_cruise_force_balance(void **state)
     (void)state;
     o.thrust = WISE_THRUST_VELOCITY_PROPORTIONAL;
     o.sea_level_air = 1;
+    wise_craft_def d = wise_craft_def_default();
     assert_ok(wise_wise8_create(&o, &c));
+    assert_ok(wise_craft_get_def(c, &d));
     s = make_state(c);
-    assert_ok(wise_state_set_pos_ned(s, tv3(0, 0, -1.7)));
+    /* H = 1.7 m: the CG 1.7 m above its floating height */
+    assert_ok(wise_state_set_pos_ned(s, tv3(0, 0, -(1.7 + d.float_height))));
     assert_ok(wise_state_set_vel_body(s, tv3(40 * cos(a), 0, 40 * sin(a))));
     assert_ok(wise_state_set_euler(s, (wise_euler){0, a, 0}));
     assert_ok(wise_state_set_controls(s, u));
@@ -102,6 +105,7 @@ static void test_cruise_force_balance(void **state)
     assert_true(fabs(f.total.force.x) < 0.01 * W);
     assert_true(fabs(f.total.force.z) < 0.01 * W);
     assert_true(fabs(f.total.moment.y) < 0.01 * W * 6.35);
+    assert_close(f.slot[WISE_SLOT_HYDRO].force.z, 0, 0); /* clear of the water */
     assert_close(f.total.force.y, 0, 1e-9);
     assert_close(f.total.moment.x, 0, 1e-9);
     assert_close(f.total.moment.z, 0, 1e-9);

@@ -48,6 +48,7 @@ typedef struct wise_immersion {
     double wetted_area[WISE_SURFACE_COUNT];            /* m^2, per surface */
     wise_vec3 wetted_centre[WISE_SURFACE_COUNT];       /* area centroid of each, body axes, m */
     double wetted_length[WISE_SURFACE_COUNT];          /* extent of each along body x, m */
+    double wetted_x_min, wetted_x_max; /* body-x extent of the whole wetted surface, m (0 if dry) */
 } wise_immersion;
 
 /* A zeroed wise_immersion with size set. */
@@ -73,6 +74,14 @@ WISE_API wise_status wise_hull_volume(const wise_hull *hull, double *volume, wis
  * dcm (C_bh). out->size must be set. Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE. */
 WISE_API wise_status wise_hull_immersion(const wise_hull *hull, wise_vec3 pos_ned, const wise_mat3 *dcm,
                                          wise_immersion *out);
+
+/* The floating equilibrium at rest, level in roll: the CG altitude above the water (m) and the
+ * pitch (rad) at which the buoyancy of the hull (water density rho_w, kg/m^3) carries mass (kg)
+ * with its centre on the CG's vertical. Newton iterations from a level start. Errors:
+ * WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (mass or rho_w not positive, or more than the
+ * hull's whole volume can carry), WISE_E_NOCONVERGE. */
+WISE_API wise_status wise_hull_float(const wise_hull *hull, double mass, double rho_w, double *altitude,
+                                     double *theta);
 
 /* A stepped planing hull (vee forebody with deadrise, flat afterbody, a step between them), with
  * optional tip floats. Body axes, origin at the CG; append-only, start from the default. The

@@ -22,6 +22,7 @@
 #include "aero.h"
 #include "propulsion.h"
 #include "hull.h"
+#include "hydro.h"
 #include "wise8.h"
 
 #endif /* WISE_WISE_H */

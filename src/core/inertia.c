@@ -47,11 +47,3 @@ int wisei_mat3_inverse_sym(const wise_mat3 *a, wise_mat3 *out)
     out->m[2][0] = k13 / d; out->m[2][1] = k23 / d; out->m[2][2] = k33 / d;
     return 1;
 }
-
-int wisei_all_finite(const double *v, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; i++)
-        if (!isfinite(v[i])) return 0;
-    return 1;
-}

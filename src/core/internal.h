@@ -2,6 +2,7 @@
 #ifndef WISE_CORE_INTERNAL_H
 #define WISE_CORE_INTERNAL_H
 
+#include <math.h>
 #include <stddef.h>
 #include "wise/wise.h"
 
@@ -52,6 +53,13 @@ int wisei_mat3_posdef(const wise_mat3 *m);
 int wisei_mat3_inverse_sym(const wise_mat3 *m, wise_mat3 *out);
 
 int wisei_controls_valid(const wise_controls *c);
-int wisei_all_finite(const double *v, size_t n);
+
+static inline int wisei_all_finite(const double *v, size_t n)
+{
+    size_t i;
+    int ok = 1;
+    for (i = 0; i < n; i++) ok &= isfinite(v[i]) != 0;
+    return ok;
+}
 
 #endif

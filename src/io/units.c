@@ -12,7 +12,7 @@ typedef struct unit_factor {
 /* value_SI = value * scale. Angles go to radians, powers to watts, flows to kg/s. */
 static const unit_factor units[] = {
     {"1", 1.0},           {"-", 1.0},          {"fraction", 1.0},
-    {"m", 1.0},           {"m^2", 1.0},        {"m^3", 1.0},
+    {"m", 1.0},           {"m^2", 1.0},        {"m^3", 1.0},        {"m^4", 1.0},
     {"m/s", 1.0},         {"m/s^2", 1.0},      {"kg", 1.0},
     {"kg/s", 1.0},        {"kg/m^3", 1.0},     {"kg m^2", 1.0},
     {"kg m^2/s", 1.0},    {"N", 1.0},          {"N m", 1.0},

@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 #include "wise/table.h"
+#include "wise/hydro.h"
 
 typedef struct wisei_table_data {
     const char *name; /* file stem, or "stem:column" for a columns file */
@@ -28,5 +29,11 @@ extern const size_t wisei_data_record_count;
 wise_status wisei_data_table(const char *name, wise_table **out);
 /* A compiled-in record value (SI). */
 wise_status wisei_data_record(const char *file, const char *name, double *out);
+
+/* The floating CG height of the WiSE-8 at its design mass (wise8_hydro.c). */
+wise_status wisei_wise8_float_height(double *out);
+
+/* The WiSE-8's table hydrodynamics (hydro_tables.c). */
+wise_status wisei_wise8_hydro_tables(const wise_hydro_def *def, wise_model *out);
 
 #endif

@@ -21,11 +21,15 @@ struct wise_hull {
     unsigned char *surf;   /* ntri */
     double volume;
     wise_vec3 centroid;
+    wise_vec3 box_centre, box_half; /* body-axis bounding box: a quick dry test */
     wisei_planing_surface planing[2]; /* forebody, afterbody */
 };
 
 /* Creates the hull struct from a validated-to-be mesh (copies the arrays). */
 wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const int *s, size_t nt,
                                  wise_hull **out);
+
+/* The tip floats of a stepped hull definition alone (WISE_E_ARGUMENT if it has none). */
+wise_status wisei_hull_create_floats(const wise_stepped_hull_def *d, wise_hull **out);
 
 #endif

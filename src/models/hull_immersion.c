@@ -80,6 +80,17 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
     n = out->size;
     if (!wisei_size_ok(n, sizeof(wise_immersion), sizeof(wise_immersion))) return WISE_E_SIZE;
     if (!v3_finite(pos) || !wisei_all_finite(&C->m[0][0], 9)) return WISE_E_NONFINITE;
+    /* the bounding box wholly above the water: dry (the common case in flight) */
+    {
+        const wise_vec3 *c = &h->box_centre, *e = &h->box_half;
+        double zmax = pos.z + C->m[0][2] * c->x + C->m[1][2] * c->y + C->m[2][2] * c->z +
+                      fabs(C->m[0][2]) * e->x + fabs(C->m[1][2]) * e->y + fabs(C->m[2][2]) * e->z;
+        if (zmax < 0.0) {
+            memset(out, 0, n);
+            out->size = n;
+            return WISE_OK;
+        }
+    }
     memset(&s, 0, sizeof s);
     for (k = 0; k < WISE_SURFACE_COUNT; k++) {
         s.xmin[k] = INFINITY;
@@ -109,7 +120,17 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
         im.waterplane_xx = s.axx;
         im.waterplane_yy = s.ayy;
         im.waterplane_xy = s.axy;
+        im.wetted_x_min = im.wetted_x_max = 0.0;
         for (k = 0; k < WISE_SURFACE_COUNT; k++) {
+            if (s.wet[k] > 0.0) {
+                if (im.wetted_x_min == im.wetted_x_max) {
+                    im.wetted_x_min = s.xmin[k];
+                    im.wetted_x_max = s.xmax[k];
+                } else {
+                    im.wetted_x_min = fmin(im.wetted_x_min, s.xmin[k]);
+                    im.wetted_x_max = fmax(im.wetted_x_max, s.xmax[k]);
+                }
+            }
             im.wetted_area[k] = s.wet[k];
             if (s.wet[k] > 0.0) {
                 im.wetted_centre[k] = v3_scale(s.wetm[k], 1.0 / s.wet[k]);

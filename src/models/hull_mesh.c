@@ -112,6 +112,16 @@ wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const
         return WISE_E_ARGUMENT;
     }
     h->volume = vol;
+    {
+        wise_vec3 lo = vert(v, 0), hi = lo;
+        for (i = 1; i < nv; i++) {
+            wise_vec3 p = vert(v, (int)i);
+            lo = v3(fmin(lo.x, p.x), fmin(lo.y, p.y), fmin(lo.z, p.z));
+            hi = v3(fmax(hi.x, p.x), fmax(hi.y, p.y), fmax(hi.z, p.z));
+        }
+        h->box_centre = v3_scale(v3_add(lo, hi), 0.5);
+        h->box_half = v3_scale(v3_sub(hi, lo), 0.5);
+    }
     h->centroid = v3_add(vert(v, 0), v3_scale(m, 1.0 / vol));
     *out = h;
     return WISE_OK;

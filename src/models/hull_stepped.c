@@ -122,6 +122,21 @@ static wise_status check_def(const wise_stepped_hull_def *d)
     return WISE_OK;
 }
 
+wise_status wisei_hull_create_floats(const wise_stepped_hull_def *d, wise_hull **out)
+{
+    mesh m;
+    wise_status st;
+    *out = NULL;
+    if ((st = check_def(d)) != WISE_OK) return st;
+    if (d->float_y == 0.0) return WISE_E_ARGUMENT;
+    memset(&m, 0, sizeof m);
+    box(&m, d->float_x, d->float_y, d->float_bottom_z, d->float_length, d->float_width, d->float_height,
+        WISE_SURFACE_FLOAT);
+    box(&m, d->float_x, -d->float_y, d->float_bottom_z, d->float_length, d->float_width, d->float_height,
+        WISE_SURFACE_FLOAT);
+    return wise_hull_create_mesh(m.v, (size_t)m.nv, m.t, m.s, (size_t)m.nt, out);
+}
+
 wise_status wise_hull_create_stepped(const wise_stepped_hull_def *d, wise_hull **out)
 {
     mesh m;

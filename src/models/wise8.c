@@ -29,6 +29,7 @@ wise_status wise_wise8_craft_def(wise_craft_def *out)
 {
     wise_craft_def d = wise_craft_def_default();
     const char *mg = "mass_geometry";
+    wise_status st;
     size_t n;
     if (!out) return WISE_E_NULL;
     n = out->size;
@@ -52,6 +53,7 @@ wise_status wise_wise8_craft_def(wise_craft_def *out)
     d.limits.elevator_max = rec(mg, "elevator_limit");
     d.limits.aileron_max = rec(mg, "aileron_limit");
     d.limits.rudder_max = rec(mg, "rudder_limit");
+    if ((st = wisei_wise8_float_height(&d.float_height)) != WISE_OK) return st;
     d.limits.elevator_min = -d.limits.elevator_max;
     d.limits.aileron_min = -d.limits.aileron_max;
     d.limits.rudder_min = -d.limits.rudder_max;
@@ -148,6 +150,7 @@ wise_wise8_options wise_wise8_options_default(void)
     o.thrust = WISE_THRUST_TABLE;
     o.rates = WISE_RATES_PER_RAD_S;
     o.sea_level_air = 0;
+    o.hydro = WISE_WISE8_HYDRO_HULL;
     return o;
 }
 
@@ -165,7 +168,7 @@ wise_status wise_wise8_create(const wise_wise8_options *opt, wise_craft **out)
 {
     wise_wise8_options o = wise_wise8_options_default();
     wise_craft_def def = wise_craft_def_default();
-    wise_model aero, prop, grav = wise_model_gravity();
+    wise_model aero, prop, hydro, grav = wise_model_gravity();
     wise_craft *c = NULL;
     wise_status st;
     if (!out) return WISE_E_NULL;
@@ -174,11 +177,15 @@ wise_status wise_wise8_create(const wise_wise8_options *opt, wise_craft **out)
         if (!wisei_size_ok(opt->size, sizeof o, sizeof o)) return WISE_E_SIZE;
         o = *opt;
     }
-    wise_wise8_craft_def(&def);
+    if (o.hydro != WISE_WISE8_HYDRO_HULL && o.hydro != WISE_WISE8_HYDRO_TABLES && o.hydro != WISE_WISE8_HYDRO_NONE)
+        return WISE_E_ARGUMENT;
+    if ((st = wise_wise8_craft_def(&def)) != WISE_OK) return st;
     if ((st = wise_craft_create(&def, &c)) != WISE_OK) return st;
     if ((st = put(c, WISE_SLOT_AERO, wise_wise8_aero(o.rates, &aero), &aero)) != WISE_OK ||
         (st = put(c, WISE_SLOT_PROP, wise_wise8_propulsion(o.thrust, &prop), &prop)) != WISE_OK ||
-        (st = put(c, WISE_SLOT_GRAVITY, WISE_OK, &grav)) != WISE_OK) {
+        (st = put(c, WISE_SLOT_GRAVITY, WISE_OK, &grav)) != WISE_OK ||
+        (o.hydro != WISE_WISE8_HYDRO_NONE &&
+         (st = put(c, WISE_SLOT_HYDRO, wise_wise8_hydro(o.hydro, NULL, &hydro), &hydro)) != WISE_OK)) {
         wise_craft_destroy(c);
         return st;
     }

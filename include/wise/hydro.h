@@ -1,0 +1,128 @@
+/* libwise: hydrodynamics of a planing hull (thesis section 2.6 and Appendix B).
+ *
+ * The hydrodynamics model sums, for the hull's immersion at the current position and attitude:
+ *   - buoyancy rho_w g V, up, through the centre of the immersed volume (eqs. 2-36 to 2-38, 3-D);
+ *   - water friction (eq. B-9) on the wetted area, with the Schoenherr line (eqs. B-12, B-13) at
+ *     the Reynolds number of the wetted length, the bottom water velocity of Sottorf (eq. B-10),
+ *     along body x through the centre of the immersed volume, against the motion through the
+ *     water;
+ *   - Savitsky's dynamic planing lift on each planing surface (eqs. B-1 to B-7, B-11, in their
+ *     published forms), normal to the bottom, at 0.75 of the mean wetted length forward of the
+ *     surface's trailing edge; its buoyant part is left out because the buoyancy above is exact.
+ *     It is faded in with the velocity coefficient Cv = V / sqrt(g b) between planing_cv_start
+ *     and planing_cv_full (smoothstep: no jump), is zero when the bottom's angle to the local flow
+ *     is zero or negative (where the thesis' model diverged) and vanishes as lambda -> 0;
+ *   - damping: a waterplane damping pressure for heave, pitch and roll, sized as a fraction
+ *     heave_damping_ratio of the critical damping of heave; and a cross-flow drag on the immersed
+ *     lateral area in four strips along the hull, for sway and yaw.
+ * All of it is continuous in every input, finite for any attitude, height and speed. */
+#ifndef WISE_HYDRO_H
+#define WISE_HYDRO_H
+
+#include <stddef.h>
+#include "base.h"
+#include "hull.h"
+#include "model.h"
+#include "table.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The Schoenherr (ATTC 1947) friction line, 0.242 / sqrt(Cf) = log10(Re Cf) (thesis eq. B-12),
+ * solved by Newton iterations on 1/sqrt(Cf), which converge from below for every Re > 0.
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (Re <= 0). */
+WISE_API wise_status wise_schoenherr_cf(double reynolds, double *cf);
+
+/* Savitsky's flat-plate lift coefficient CL0 = tau^1.1 (0.0120 lambda^0.5 + 0.0055 lambda^2.5 /
+ * Cv^2), tau in degrees inside the formula (thesis eq. B-3, published form); trim in rad.
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (trim < 0, lambda < 0, Cv <= 0). */
+WISE_API wise_status wise_savitsky_cl0(double trim, double lambda, double cv, double *cl0);
+
+/* The deadrise correction CLbeta = CL0 - 0.0065 beta CL0^0.6, beta in degrees inside (eq. B-2);
+ * deadrise in rad. Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (negative inputs). */
+WISE_API wise_status wise_savitsky_clbeta(double cl0, double deadrise, double *clbeta);
+
+/* The inverse of eq. B-2: CL0 from CLbeta (bisection). Errors as wise_savitsky_clbeta. */
+WISE_API wise_status wise_savitsky_cl0_from_clbeta(double clbeta, double deadrise, double *cl0);
+
+/* The inverse of eq. B-3: the wetted length ratio lambda for a CL0 at a trim (rad) and Cv.
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (trim <= 0, CL0 < 0, Cv <= 0). */
+WISE_API wise_status wise_savitsky_lambda(double cl0, double trim, double cv, double *lambda);
+
+/* Centre of pressure forward of the trailing edge, in beams: lp / b = lambda (0.75 - 1 /
+ * (5.21 Cv^2 / lambda^2 + 2.39)) (eq. B-11, published form). Errors: WISE_E_NULL,
+ * WISE_E_NONFINITE, WISE_E_RANGE (lambda <= 0, Cv <= 0). */
+WISE_API wise_status wise_savitsky_centre(double lambda, double cv, double *lp_over_b);
+
+/* Savitsky's "simple case" (1964): a prismatic hull whose forces all pass through the CG. Any
+ * consistent units (the published example is in lb, ft, slug). Append-only; size from default. */
+typedef struct wise_planing_case {
+    size_t size;         /* sizeof(wise_planing_case) */
+    double displacement; /* weight carried, force */
+    double lcg;          /* CG forward of the transom, length */
+    double beam;         /* chine beam b */
+    double deadrise;     /* rad */
+    double speed;        /* V */
+    double g;            /* gravitational acceleration */
+    double nu;           /* kinematic viscosity of the water */
+    double rho_lift;     /* water density for the lift equation */
+    double rho_drag;     /* water density for the drag equation */
+    double dcf;          /* roughness allowance added to Cf (Savitsky: 0.0004) */
+} wise_planing_case;
+
+/* Its solution. */
+typedef struct wise_planing_result {
+    size_t size;    /* sizeof(wise_planing_result) */
+    double cv;      /* V / sqrt(g b) */
+    double clbeta;  /* lift coefficient needed */
+    double cl0;     /* its flat-plate equivalent */
+    double lambda;  /* mean wetted length / beam */
+    double trim;    /* equilibrium trim, rad */
+    double vm;      /* mean bottom velocity */
+    double re;      /* Reynolds number on the mean wetted length */
+    double cf;      /* Schoenherr friction coefficient (without dcf) */
+    double df;      /* friction drag */
+    double drag;    /* total drag: displacement tan(trim) + df / cos(trim) */
+} wise_planing_result;
+
+/* A case with every field zero but size; a result with size set. */
+WISE_API wise_planing_case wise_planing_case_default(void);
+WISE_API wise_planing_result wise_planing_result_default(void);
+
+/* Solves the simple case for the trim at which the centre of pressure (eq. B-11) is under the
+ * CG, then the bottom velocity, Reynolds number, friction and drag. Errors: WISE_E_NULL,
+ * WISE_E_SIZE, WISE_E_NONFINITE, WISE_E_RANGE (non-positive inputs), WISE_E_NOSOLUTION (no trim
+ * between 0.5 and 20 deg balances the hull). */
+WISE_API wise_status wise_planing_equilibrium(const wise_planing_case *c, wise_planing_result *out);
+
+/* Parameters of the hydrodynamics. Append-only; start from the default. */
+typedef struct wise_hydro_def {
+    size_t size;                 /* sizeof(wise_hydro_def) */
+    double water_density;        /* rho_w, kg/m^3 (thesis: 1000) */
+    double viscosity;            /* nu, m^2/s (thesis: 9.9313e-7) */
+    double roughness_cf;         /* added to the Schoenherr Cf (ITTC allowance 0.0004) */
+    double heave_damping_ratio;  /* fraction of the critical damping of heave */
+    double crossflow_cd;         /* cross-flow drag coefficient of the immersed lateral area */
+    double planing_cv_start;     /* Cv where the dynamic planing lift starts to fade in */
+    double planing_cv_full;      /* Cv from which it acts in full (thesis: planing above 3) */
+    int planing;                 /* nonzero: include the planing lift */
+} wise_hydro_def;
+
+/* The defaults: water 1000 kg/m^3, nu 9.9313e-7 m^2/s, roughness 0.0004, heave damping ratio
+ * 0.25, cross-flow Cd 1.0, planing faded in from Cv 1 to 3, planing on. */
+WISE_API wise_hydro_def wise_hydro_def_default(void);
+
+/* The hydrodynamics model of a hull (full 3-D immersion at every evaluation). The model refers
+ * to the hull, which must outlive it, unless take_hull is nonzero: the model then owns the hull
+ * and destroys it when released (also when this call fails). Planing applies to the
+ * planing surfaces a stepped hull records; a plain mesh has hydrostatics, friction and damping.
+ * Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE, WISE_E_RANGE (density, viscosity not
+ * positive, damping or Cd negative, cv_full <= cv_start), WISE_E_NOMEM. */
+WISE_API wise_status wise_model_hydro_hull(const wise_hull *hull, int take_hull, const wise_hydro_def *def,
+                                           wise_model *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* WISE_HYDRO_H */

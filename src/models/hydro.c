@@ -1,0 +1,167 @@
+/* Hydrodynamic forces: buoyancy, friction, planing lift, damping (see hydro.h for the model). */
+#include <math.h>
+#include <string.h>
+#include "hydro.h"
+#include "savitsky.h"
+#include "core/internal.h"
+#include "core/vec.h"
+
+#define DEG_PER_RAD (180.0 / WISEI_PI)
+#define STRIPS 4
+#define MAX_TRIM (15.0 * WISEI_DEG) /* the upper end of Savitsky's data */
+
+wise_hydro_def wise_hydro_def_default(void)
+{
+    wise_hydro_def d;
+    memset(&d, 0, sizeof d);
+    d.size = sizeof d;
+    d.water_density = 1000.0;
+    d.viscosity = 9.9313e-7;
+    d.roughness_cf = 0.0004;
+    d.heave_damping_ratio = 0.25;
+    d.crossflow_cd = 1.0;
+    d.planing_cv_start = 1.0;
+    d.planing_cv_full = 3.0;
+    d.planing = 1;
+    return d;
+}
+
+wise_status wisei_hydro_def_check(const wise_hydro_def *d)
+{
+    if (!wisei_size_ok(d->size, sizeof *d, sizeof *d)) return WISE_E_SIZE;
+    if (!isfinite(d->water_density) || !isfinite(d->viscosity) || !isfinite(d->roughness_cf) ||
+        !isfinite(d->heave_damping_ratio) || !isfinite(d->crossflow_cd) ||
+        !isfinite(d->planing_cv_start) || !isfinite(d->planing_cv_full))
+        return WISE_E_NONFINITE;
+    if (!(d->water_density > 0) || !(d->viscosity > 0) || d->roughness_cf < 0 ||
+        d->heave_damping_ratio < 0 || d->crossflow_cd < 0 || d->planing_cv_start < 0 ||
+        !(d->planing_cv_full > d->planing_cv_start))
+        return WISE_E_RANGE;
+    return WISE_OK;
+}
+
+/* eq. B-10, held at the ends of Sottorf's table (0 to 12 deg) */
+double wisei_sottorf(double trim)
+{
+    double t = fmin(12.0, fmax(0.0, trim * DEG_PER_RAD));
+    return ((-0.0002 * t + 0.0021) * t - 0.01) * t + 1.0;
+}
+
+static void add_at(wise_wrench *w, wise_vec3 r, wise_vec3 f)
+{
+    w->force = v3_add(w->force, f);
+    w->moment = v3_add(w->moment, v3_cross(r, f));
+}
+
+/* eqs. 2-36 to 2-38: rho_w g V up through the centre of buoyancy */
+static void buoyancy(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g, wise_wrench *w)
+{
+    wise_vec3 up = v3(c->dcm.m[0][2], c->dcm.m[1][2], c->dcm.m[2][2]); /* NED down in body axes */
+    add_at(w, g->cb, v3_scale(up, -d->water_density * c->g * g->volume));
+}
+
+/* A damping pressure -k v_z on the waterplane, k sized so that heave alone has the damping
+ * ratio asked for: k A = 2 zeta sqrt(rho g A m). The local vertical velocity of the waterplane
+ * point (X, Y) below the CG is vz + wx Y - wy X (NED); its integrals need only the waterplane
+ * moments. */
+static void waterplane_damping(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g,
+                               wise_wrench *w)
+{
+    double k, vz, fz, mx, my;
+    wise_vec3 wn;
+    if (!(g->wp_a > 1e-9) || d->heave_damping_ratio == 0.0) return;
+    k = 2.0 * d->heave_damping_ratio * sqrt(d->water_density * c->g * c->mass / g->wp_a);
+    wn = m3_tmul(&c->dcm, c->rates_body);
+    vz = c->vel_ned.z;
+    fz = -k * (g->wp_a * vz + wn.x * g->wp_y - wn.y * g->wp_x);
+    mx = -k * (vz * g->wp_y + wn.x * g->wp_yy - wn.y * g->wp_xy);
+    my = k * (vz * g->wp_x + wn.x * g->wp_xy - wn.y * g->wp_xx);
+    w->force = v3_add(w->force, m3_mul(&c->dcm, v3(0, 0, fz)));
+    w->moment = v3_add(w->moment, m3_mul(&c->dcm, v3(mx, my, 0)));
+}
+
+/* eq. B-9 on the whole wetted area, along body x through the centre of buoyancy */
+static void friction(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g, wise_wrench *w)
+{
+    wise_vec3 vb = v3_add(c->vel_body, v3_cross(c->rates_body, g->cb));
+    double ratio, u, re, cf;
+    const wisei_planing_state *fore = &g->planing[0];
+    double trim = 0.0;
+    if (!(g->wet_area > 0.0) || !(g->wet_length > 0.0)) return;
+    if (fore->present) {
+        wise_vec3 tn = m3_tmul(&c->dcm, fore->tangent);
+        trim = asin(fmax(-1.0, fmin(1.0, -tn.z)));
+    }
+    ratio = wisei_sottorf(trim);
+    u = ratio * vb.x;
+    re = fabs(u) * g->wet_length / d->viscosity;
+    if (!(re > 0.0)) return;
+    cf = wisei_schoenherr(re) + d->roughness_cf;
+    add_at(w, g->cb, v3(-0.5 * d->water_density * cf * g->wet_area * fabs(u) * u, 0, 0));
+}
+
+/* Cross-flow drag on the immersed lateral area (volume * length / waterplane area), in strips
+ * along the wetted length so that yawing is resisted too. */
+static void crossflow(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g, wise_wrench *w)
+{
+    double area, len = g->x_max - g->x_min, q;
+    int i;
+    if (!(g->wp_a > 1e-9) || !(len > 0.0) || d->crossflow_cd == 0.0) return;
+    area = g->volume * len / g->wp_a;
+    q = 0.5 * d->water_density * d->crossflow_cd * area / STRIPS;
+    for (i = 0; i < STRIPS; i++) {
+        wise_vec3 r = v3(g->x_min + (i + 0.5) * len / STRIPS, 0.0, g->cb.z);
+        double vy = v3_add(c->vel_body, v3_cross(c->rates_body, r)).y;
+        add_at(w, r, v3(0, -q * fabs(vy) * vy, 0));
+    }
+}
+
+static double smoothstep(double x, double a, double b)
+{
+    double t = (x - a) / (b - a);
+    t = t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
+    return t * t * (3.0 - 2.0 * t);
+}
+
+/* Savitsky's dynamic lift on one surface, normal to its bottom, at 0.75 lambda b forward of the
+ * trailing edge, from the bottom's angle to the local flow there. */
+static void planing(const wise_hydro_def *d, const wise_condition *c, const wisei_planing_state *s, wise_wrench *w)
+{
+    wise_vec3 n_out, r, v;
+    double vt, vn, V, tau, cv, fade, tdeg, cl0d, cl0, clb, lift;
+    if (!s->present || !(s->lambda > 0.0)) return;
+    n_out = v3_cross(s->tangent, v3(0, 1, 0));
+    r = v3_add(s->te, v3_scale(s->tangent, 0.75 * s->lambda * s->beam));
+    v = v3_add(c->vel_body, v3_cross(c->rates_body, r));
+    vt = v3_dot(v, s->tangent);
+    vn = v3_dot(v, n_out);
+    if (!(vt > 0.0) || !(vn > 0.0)) return; /* no forward flow, or flow leaving the bottom */
+    V = hypot(vt, vn);
+    tau = fmin(atan2(vn, vt), MAX_TRIM);
+    cv = V / sqrt(c->g * s->beam);
+    fade = smoothstep(cv, d->planing_cv_start, d->planing_cv_full);
+    if (fade == 0.0) return;
+    tdeg = tau * DEG_PER_RAD;
+    cl0d = pow(tdeg, 1.1) * 0.0120 * sqrt(s->lambda);
+    cl0 = wisei_savitsky_cl0(tdeg, s->lambda, cv);
+    clb = fmax(0.0, wisei_savitsky_clbeta(cl0, s->deadrise * DEG_PER_RAD));
+    lift = 0.5 * d->water_density * V * V * s->beam * s->beam * clb * (cl0d / cl0) * fade;
+    add_at(w, r, v3_scale(n_out, -lift / cos(tau)));
+}
+
+void wisei_hydro_forces(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g,
+                        wise_wrench *out)
+{
+    wise_wrench w;
+    int i;
+    memset(&w, 0, sizeof w);
+    if (g->volume > 0.0) {
+        buoyancy(d, c, g, &w);
+        waterplane_damping(d, c, g, &w);
+        friction(d, c, g, &w);
+        crossflow(d, c, g, &w);
+        if (d->planing)
+            for (i = 0; i < 2; i++) planing(d, c, &g->planing[i], &w);
+    }
+    *out = w;
+}

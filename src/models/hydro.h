@@ -1,0 +1,41 @@
+/* The hydrodynamic forces from an immersion, shared by the hull and the table models
+ * (internal). */
+#ifndef WISE_MODELS_HYDRO_H
+#define WISE_MODELS_HYDRO_H
+
+#include "wise/hydro.h"
+
+/* One planing surface as the force code needs it. */
+typedef struct wisei_planing_state {
+    int present;
+    wise_vec3 te;       /* trailing edge on the keel, body axes, m */
+    wise_vec3 tangent;  /* unit keel direction forward from the trailing edge, body axes */
+    double beam, deadrise;
+    double lambda;      /* mean wetted length / beam (0: dry) */
+} wisei_planing_state;
+
+/* What either source (hull mesh or tables) tells about the immersion. */
+typedef struct wisei_hydro_geom {
+    double volume;       /* m^3 */
+    wise_vec3 cb;        /* centre of buoyancy, body axes */
+    double wp_a, wp_x, wp_y, wp_xx, wp_yy, wp_xy; /* waterplane integrals (see wise_immersion) */
+    double wet_area;     /* m^2, all surfaces */
+    double wet_length;   /* m, overall */
+    double x_min, x_max; /* wetted extent along body x */
+    wisei_planing_state planing[2];
+} wisei_hydro_geom;
+
+/* The forces (body axes, about the CG) of a geometry in a condition. */
+void wisei_hydro_forces(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g,
+                        wise_wrench *out);
+
+/* Eq. B-10 (Sottorf): mean bottom water velocity over craft speed at a bottom trim in rad. */
+double wisei_sottorf(double trim);
+
+/* The immersion of a hull as the force code needs it. */
+wise_status wisei_hull_geometry(const wise_hull *h, const wise_condition *c, wisei_hydro_geom *g);
+
+/* Validates a hydro definition. */
+wise_status wisei_hydro_def_check(const wise_hydro_def *d);
+
+#endif

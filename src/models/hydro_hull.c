@@ -1,0 +1,119 @@
+/* The hull hydrodynamics model: the mesh's immersion at every evaluation, full 3-D. */
+#include <math.h>
+#include <stdlib.h>
+#include "hydro.h"
+#include "hull.h"
+#include "core/internal.h"
+#include "core/vec.h"
+
+typedef struct hull_ctx {
+    const wise_hull *hull;
+    int own;
+    wise_hydro_def def;
+} hull_ctx;
+
+/* Wetted keel length from the trailing edge forward, and lambda = lk/b - tan(beta)/(2 pi
+ * tan(tau)) (eq. B-7 with Savitsky's eq. 3 for the keel-chine difference). */
+static void planing_state(const wisei_planing_surface *p, const wise_condition *c, wisei_planing_state *s)
+{
+    double lk = 0.0, prev, tau;
+    wise_vec3 tn;
+    int i;
+    s->present = p->present;
+    s->lambda = 0.0;
+    if (!p->present) return;
+    s->te = p->keel[0];
+    s->tangent = v3_scale(v3_sub(p->keel[1], p->keel[0]), 1.0 / v3_norm(v3_sub(p->keel[1], p->keel[0])));
+    s->beam = p->beam;
+    s->deadrise = p->deadrise;
+    prev = m3_tmul(&c->dcm, p->keel[0]).z + c->pos_ned.z;
+    if (!(prev > 0.0)) return; /* the trailing edge is dry */
+    for (i = 1; i < p->nkeel; i++) {
+        double d = m3_tmul(&c->dcm, p->keel[i]).z + c->pos_ned.z;
+        double seg = v3_norm(v3_sub(p->keel[i], p->keel[i - 1]));
+        if (d > 0.0) {
+            lk += seg;
+            prev = d;
+            continue;
+        }
+        lk += seg * prev / (prev - d);
+        break;
+    }
+    tn = m3_tmul(&c->dcm, s->tangent);
+    tau = asin(fmax(-1.0, fmin(1.0, -tn.z)));
+    if (p->deadrise == 0.0) s->lambda = lk / p->beam;
+    else if (tau > 0.0) s->lambda = fmax(0.0, lk / p->beam - tan(p->deadrise) / (2.0 * WISEI_PI * tan(tau)));
+}
+
+wise_status wisei_hull_geometry(const wise_hull *h, const wise_condition *c, wisei_hydro_geom *g)
+{
+    wise_immersion im = wise_immersion_default();
+    wise_status st = wise_hull_immersion(h, c->pos_ned, &c->dcm, &im);
+    int k;
+    if (st != WISE_OK) return st;
+    g->volume = im.volume;
+    g->cb = im.buoyancy_centre;
+    g->wp_a = im.waterplane_area;
+    g->wp_x = im.waterplane_x;
+    g->wp_y = im.waterplane_y;
+    g->wp_xx = im.waterplane_xx;
+    g->wp_yy = im.waterplane_yy;
+    g->wp_xy = im.waterplane_xy;
+    g->wet_area = 0.0;
+    for (k = 1; k < WISE_SURFACE_COUNT; k++) g->wet_area += im.wetted_area[k];
+    g->x_min = im.wetted_x_min;
+    g->x_max = im.wetted_x_max;
+    g->wet_length = im.wetted_x_max - im.wetted_x_min;
+    for (k = 0; k < 2; k++) {
+        if (im.volume > 0.0) planing_state(&h->planing[k], c, &g->planing[k]);
+        else g->planing[k].present = 0; /* dry: no forces at all */
+    }
+    return WISE_OK;
+}
+
+static wise_status hull_wrench(void *ctx, const wise_condition *c, wise_wrench *out)
+{
+    const hull_ctx *h = (const hull_ctx *)ctx;
+    wisei_hydro_geom g;
+    wise_status st;
+    if (!wisei_all_finite(&c->pos_ned.x, 3) || !wisei_all_finite(&c->vel_body.x, 3) ||
+        !wisei_all_finite(&c->rates_body.x, 3) || !wisei_all_finite(&c->dcm.m[0][0], 9) ||
+        !isfinite(c->mass) || !isfinite(c->g))
+        return WISE_E_NONFINITE;
+    st = wisei_hull_geometry(h->hull, c, &g);
+    if (st != WISE_OK) return st;
+    wisei_hydro_forces(&h->def, c, &g, out);
+    return WISE_OK;
+}
+
+static void hull_release(void *ctx)
+{
+    hull_ctx *h = (hull_ctx *)ctx;
+    if (!h) return;
+    if (h->own) wise_hull_destroy((wise_hull *)h->hull);
+    free(h);
+}
+
+wise_status wise_model_hydro_hull(const wise_hull *hull, int take_hull, const wise_hydro_def *def,
+                                  wise_model *out)
+{
+    wise_hydro_def d = wise_hydro_def_default();
+    hull_ctx *h;
+    wise_status st = WISE_OK;
+    if (!hull || !out) st = WISE_E_NULL;
+    else if (def && (st = wisei_hydro_def_check(def)) == WISE_OK) d = *def;
+    if (st == WISE_OK && !(h = (hull_ctx *)malloc(sizeof *h))) st = WISE_E_NOMEM;
+    if (st != WISE_OK) {
+        if (take_hull) wise_hull_destroy((wise_hull *)hull);
+        return st;
+    }
+    h->hull = hull;
+    h->own = take_hull != 0;
+    h->def = d;
+    *out = wise_model_default();
+    out->name = "hydro-hull";
+    out->ctx = h;
+    out->wrench = hull_wrench;
+    out->release = hull_release;
+    return WISE_OK;
+}

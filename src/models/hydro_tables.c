@@ -1,0 +1,133 @@
+/* The WiSE-8's table hydrodynamics: the immersion by (H, theta) from compiled-in tables (the
+ * thesis' approach, level in roll), the same forces as the hull model. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "hydro.h"
+#include "hull.h"
+#include "data.h"
+#include "core/internal.h"
+#include "io/table.h"
+
+static const char *const names[] = {"hydro_volume", "hydro_xb", "hydro_zb", "hydro_wp_area",
+                                    "hydro_wp_x", "hydro_wp_xx", "hydro_wp_yy", "hydro_wet_area",
+                                    "hydro_wet_xmin", "hydro_wet_xmax", "hydro_lambda_fore",
+                                    "hydro_lambda_aft"};
+enum { VOL, XB, ZB, WPA, WPX, WPXX, WPYY, WET, XMIN, XMAX, LF, LA, NTAB };
+
+typedef struct tables_ctx {
+    wise_table *t[NTAB];
+    wise_hull *floats; /* the tip floats, immersed directly: the tables are level in roll */
+    wisei_planing_state planing[2];
+    double float_height;
+    wise_hydro_def def;
+} tables_ctx;
+
+static void tables_release(void *ctx)
+{
+    tables_ctx *c = (tables_ctx *)ctx;
+    int i;
+    if (!c) return;
+    for (i = 0; i < NTAB; i++) wise_table_destroy(c->t[i]);
+    wise_hull_destroy(c->floats);
+    free(c);
+}
+
+static wise_status tables_wrench(void *ctx, const wise_condition *c, wise_wrench *out)
+{
+    const tables_ctx *t = (const tables_ctx *)ctx;
+    wisei_hydro_geom g;
+    double H = c->altitude - t->float_height, th = c->euler.theta, v[NTAB], cp, sp, xx, yy;
+    int i;
+    if (!isfinite(H) || !isfinite(th) || !isfinite(c->euler.psi) || !isfinite(c->mass)) return WISE_E_NONFINITE;
+    for (i = 0; i < NTAB; i++) v[i] = wisei_table_lookup(t->t[i], H, th);
+    memset(&g, 0, sizeof g);
+    g.volume = fmax(0.0, v[VOL]);
+    g.cb.x = v[XB];
+    g.cb.z = v[ZB];
+    /* The tables are level in roll. For heel, the wall-sided formula moves the centre of
+     * buoyancy by BM tan(phi) sideways and BM tan^2(phi)/2 up (the box-barge closed form),
+     * BM = I_T / V: enough for the small roll angles this model is meant for. */
+    if (g.volume > 1e-9) {
+        double bm = fmax(0.0, v[WPYY]) / g.volume, tp = tan(fmax(-1.0, fmin(1.0, c->euler.phi)));
+        g.cb.y = bm * tp;
+        g.cb.z -= 0.5 * bm * tp * tp;
+    }
+    /* the waterplane integrals are tabulated along and across the heading: turn them to NED */
+    cp = cos(c->euler.psi);
+    sp = sin(c->euler.psi);
+    xx = v[WPXX];
+    yy = v[WPYY];
+    g.wp_a = fmax(0.0, v[WPA]);
+    g.wp_x = cp * v[WPX];
+    g.wp_y = sp * v[WPX];
+    g.wp_xx = cp * cp * xx + sp * sp * yy;
+    g.wp_yy = sp * sp * xx + cp * cp * yy;
+    g.wp_xy = cp * sp * (xx - yy);
+    g.wet_area = fmax(0.0, v[WET]);
+    g.x_min = v[XMIN];
+    g.x_max = fmax(v[XMIN], v[XMAX]);
+    g.wet_length = g.x_max - g.x_min;
+    g.planing[0] = t->planing[0];
+    g.planing[1] = t->planing[1];
+    g.planing[0].lambda = fmax(0.0, v[LF]);
+    g.planing[1].lambda = fmax(0.0, v[LA]);
+    wisei_hydro_forces(&t->def, c, &g, out);
+    if (t->floats) {
+        wisei_hydro_geom fg;
+        wise_wrench fw;
+        wise_hydro_def fd = t->def;
+        wise_status st = wisei_hull_geometry(t->floats, c, &fg);
+        if (st != WISE_OK) return st;
+        fd.planing = 0;
+        wisei_hydro_forces(&fd, c, &fg, &fw);
+        out->force.x += fw.force.x; out->force.y += fw.force.y; out->force.z += fw.force.z;
+        out->moment.x += fw.moment.x; out->moment.y += fw.moment.y; out->moment.z += fw.moment.z;
+    }
+    return WISE_OK;
+}
+
+wise_status wisei_wise8_hydro_tables(const wise_hydro_def *def, wise_model *out)
+{
+    tables_ctx *t;
+    wise_hull *hull = NULL;
+    wise_status st;
+    int i;
+    if ((st = wisei_hydro_def_check(def)) != WISE_OK) return st;
+    t = (tables_ctx *)calloc(1, sizeof *t);
+    if (!t) return WISE_E_NOMEM;
+    for (i = 0; i < NTAB && st == WISE_OK; i++) st = wisei_data_table(names[i], &t->t[i]);
+    if (st == WISE_OK) st = wisei_wise8_float_height(&t->float_height);
+    if (st == WISE_OK) st = wise_wise8_hull(&hull);
+    if (st == WISE_OK) {
+        wise_stepped_hull_def hd = wise_stepped_hull_def_default();
+        st = wise_wise8_hull_def(&hd);
+        if (st == WISE_OK && hd.float_y != 0.0) st = wisei_hull_create_floats(&hd, &t->floats);
+    }
+    if (st != WISE_OK) {
+        wise_hull_destroy(hull);
+        tables_release(t);
+        return st;
+    }
+    /* the planing surfaces' trailing edges and keel directions are the hull's, fixed in body axes */
+    for (i = 0; i < 2; i++) {
+        const wisei_planing_surface *p = &hull->planing[i];
+        wise_vec3 d = {p->keel[1].x - p->keel[0].x, p->keel[1].y - p->keel[0].y, p->keel[1].z - p->keel[0].z};
+        double n = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+        t->planing[i].present = p->present;
+        t->planing[i].te = p->keel[0];
+        t->planing[i].tangent.x = d.x / n;
+        t->planing[i].tangent.y = d.y / n;
+        t->planing[i].tangent.z = d.z / n;
+        t->planing[i].beam = p->beam;
+        t->planing[i].deadrise = p->deadrise;
+    }
+    wise_hull_destroy(hull);
+    t->def = *def;
+    *out = wise_model_default();
+    out->name = "hydro-tables";
+    out->ctx = t;
+    out->wrench = tables_wrench;
+    out->release = tables_release;
+    return WISE_OK;
+}

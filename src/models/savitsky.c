@@ -1,0 +1,184 @@
+/* Savitsky's planing formulas (1964, "Hydrodynamic Design of Planing Hulls"; thesis Appendix B
+ * in the published forms) and the Schoenherr friction line. Angles enter the empirical formulas
+ * in degrees; the API takes radians. */
+#include <math.h>
+#include <string.h>
+#include "wise/hydro.h"
+#include "core/internal.h"
+#include "core/vec.h"
+#include "savitsky.h"
+
+#define DEG_PER_RAD (180.0 / WISEI_PI)
+
+/* Newton on s = 1/sqrt(Cf) for f(s) = 0.242 s + 2 log10(s) - log10(Re) = 0. f is increasing and
+ * concave, so iterates started left of the root (f < 0) rise monotonically to it. */
+double wisei_schoenherr(double re)
+{
+    double s = fmin(1.0, 0.5 * sqrt(re)), lre = log10(re);
+    int i;
+    for (i = 0; i < 100; i++) {
+        double f = 0.242 * s + 2.0 * log10(s) - lre;
+        double ds = f / (0.242 + 2.0 / (s * log(10.0)));
+        s -= ds;
+        if (fabs(ds) <= 1e-15 * s) break;
+    }
+    return 1.0 / (s * s);
+}
+
+wise_status wise_schoenherr_cf(double re, double *cf)
+{
+    if (!cf) return WISE_E_NULL;
+    if (!isfinite(re)) return WISE_E_NONFINITE;
+    if (!(re > 0.0)) return WISE_E_RANGE;
+    *cf = wisei_schoenherr(re);
+    return WISE_OK;
+}
+
+double wisei_savitsky_cl0(double tau_deg, double lambda, double cv)
+{
+    return pow(tau_deg, 1.1) * (0.0120 * sqrt(lambda) + 0.0055 * pow(lambda, 2.5) / (cv * cv));
+}
+
+double wisei_savitsky_clbeta(double cl0, double beta_deg)
+{
+    return cl0 - 0.0065 * beta_deg * pow(cl0, 0.6);
+}
+
+wise_status wise_savitsky_cl0(double trim, double lambda, double cv, double *cl0)
+{
+    if (!cl0) return WISE_E_NULL;
+    if (!isfinite(trim) || !isfinite(lambda) || !isfinite(cv)) return WISE_E_NONFINITE;
+    if (trim < 0.0 || lambda < 0.0 || !(cv > 0.0)) return WISE_E_RANGE;
+    *cl0 = wisei_savitsky_cl0(trim * DEG_PER_RAD, lambda, cv);
+    return WISE_OK;
+}
+
+wise_status wise_savitsky_clbeta(double cl0, double deadrise, double *clbeta)
+{
+    if (!clbeta) return WISE_E_NULL;
+    if (!isfinite(cl0) || !isfinite(deadrise)) return WISE_E_NONFINITE;
+    if (cl0 < 0.0 || deadrise < 0.0) return WISE_E_RANGE;
+    *clbeta = wisei_savitsky_clbeta(cl0, deadrise * DEG_PER_RAD);
+    return WISE_OK;
+}
+
+/* Bisection on an increasing function g(x) - target over [lo, hi]. */
+static double bisect(double (*g)(double, const double *), const double *p, double target, double lo, double hi)
+{
+    int i;
+    for (i = 0; i < 200 && hi - lo > 1e-15 * fmax(1.0, hi); i++) {
+        double mid = 0.5 * (lo + hi);
+        if (g(mid, p) < target) lo = mid; else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static double clbeta_of(double cl0, const double *p) { return wisei_savitsky_clbeta(cl0, p[0]); }
+
+wise_status wise_savitsky_cl0_from_clbeta(double clbeta, double deadrise, double *cl0)
+{
+    double beta = deadrise * DEG_PER_RAD, hi = fmax(1.0, 2.0 * clbeta + 1.0);
+    /* CLbeta(CL0) increases once CL0^0.4 > 0.6 * 0.0065 beta; search above that point */
+    double lo = pow(0.6 * 0.0065 * beta, 2.5);
+    if (!cl0) return WISE_E_NULL;
+    if (!isfinite(clbeta) || !isfinite(deadrise)) return WISE_E_NONFINITE;
+    if (clbeta < 0.0 || deadrise < 0.0 || clbeta < wisei_savitsky_clbeta(lo, beta)) return WISE_E_RANGE;
+    while (wisei_savitsky_clbeta(hi, beta) < clbeta) hi *= 2.0;
+    *cl0 = bisect(clbeta_of, &beta, clbeta, lo, hi);
+    return WISE_OK;
+}
+
+static double cl0_of(double lambda, const double *p) { return wisei_savitsky_cl0(p[0], lambda, p[1]); }
+
+wise_status wise_savitsky_lambda(double cl0, double trim, double cv, double *lambda)
+{
+    double p[2], hi = 1.0;
+    if (!lambda) return WISE_E_NULL;
+    if (!isfinite(cl0) || !isfinite(trim) || !isfinite(cv)) return WISE_E_NONFINITE;
+    if (!(trim > 0.0) || cl0 < 0.0 || !(cv > 0.0)) return WISE_E_RANGE;
+    p[0] = trim * DEG_PER_RAD;
+    p[1] = cv;
+    while (wisei_savitsky_cl0(p[0], hi, cv) < cl0) hi *= 2.0;
+    *lambda = bisect(cl0_of, p, cl0, 0.0, hi);
+    return WISE_OK;
+}
+
+double wisei_savitsky_centre(double lambda, double cv)
+{
+    return lambda * (0.75 - 1.0 / (5.21 * cv * cv / (lambda * lambda) + 2.39));
+}
+
+wise_status wise_savitsky_centre(double lambda, double cv, double *lp_over_b)
+{
+    if (!lp_over_b) return WISE_E_NULL;
+    if (!isfinite(lambda) || !isfinite(cv)) return WISE_E_NONFINITE;
+    if (!(lambda > 0.0) || !(cv > 0.0)) return WISE_E_RANGE;
+    *lp_over_b = wisei_savitsky_centre(lambda, cv);
+    return WISE_OK;
+}
+
+wise_planing_case wise_planing_case_default(void)
+{
+    wise_planing_case c;
+    memset(&c, 0, sizeof c);
+    c.size = sizeof c;
+    return c;
+}
+
+wise_planing_result wise_planing_result_default(void)
+{
+    wise_planing_result r;
+    memset(&r, 0, sizeof r);
+    r.size = sizeof r;
+    return r;
+}
+
+/* For a trim: lambda from the lift needed, and how far the centre of pressure falls short of
+ * the CG (positive: ahead of it). */
+static int balance(const wise_planing_case *c, double clbeta, double cv, double tau, double *lambda, double *gap)
+{
+    double cl0;
+    if (wise_savitsky_cl0_from_clbeta(clbeta, c->deadrise, &cl0) != WISE_OK) return 0;
+    if (wise_savitsky_lambda(cl0, tau, cv, lambda) != WISE_OK) return 0;
+    *gap = wisei_savitsky_centre(*lambda, cv) * c->beam - c->lcg;
+    return 1;
+}
+
+wise_status wise_planing_equilibrium(const wise_planing_case *c, wise_planing_result *out)
+{
+    wise_planing_result r = wise_planing_result_default();
+    double lo = 0.5 * WISEI_DEG, hi = 20.0 * WISEI_DEG, lam, gap_lo, gap_hi, gap, cl0, tau_d, cfb;
+    int i;
+    if (!c || !out) return WISE_E_NULL;
+    if (!wisei_size_ok(c->size, sizeof *c, sizeof *c) || !wisei_size_ok(out->size, sizeof r, sizeof r))
+        return WISE_E_SIZE;
+    if (!wisei_all_finite(&c->displacement, 10)) return WISE_E_NONFINITE;
+    if (!(c->displacement > 0) || !(c->lcg > 0) || !(c->beam > 0) || c->deadrise < 0 || !(c->speed > 0) ||
+        !(c->g > 0) || !(c->nu > 0) || !(c->rho_lift > 0) || !(c->rho_drag > 0) || c->dcf < 0)
+        return WISE_E_RANGE;
+    r.cv = c->speed / sqrt(c->g * c->beam);
+    r.clbeta = c->displacement / (0.5 * c->rho_lift * c->speed * c->speed * c->beam * c->beam);
+    /* a lower trim needs a longer wetted length, which puts the centre of pressure further
+     * forward of the transom: the gap falls as the trim rises */
+    if (!balance(c, r.clbeta, r.cv, lo, &lam, &gap_lo) || !balance(c, r.clbeta, r.cv, hi, &lam, &gap_hi) ||
+        gap_lo < 0.0 || gap_hi > 0.0)
+        return WISE_E_NOSOLUTION;
+    for (i = 0; i < 200 && hi - lo > 1e-13; i++) {
+        double mid = 0.5 * (lo + hi);
+        if (!balance(c, r.clbeta, r.cv, mid, &lam, &gap)) return WISE_E_NOSOLUTION;
+        if (gap > 0.0) lo = mid; else hi = mid;
+    }
+    r.trim = 0.5 * (lo + hi);
+    balance(c, r.clbeta, r.cv, r.trim, &r.lambda, &gap);
+    wise_savitsky_cl0_from_clbeta(r.clbeta, c->deadrise, &cl0);
+    r.cl0 = cl0;
+    tau_d = r.trim * DEG_PER_RAD;
+    r.vm = c->speed * sqrt(1.0 - 0.0120 * pow(tau_d, 1.1) / (sqrt(r.lambda) * cos(r.trim)));
+    r.re = r.vm * r.lambda * c->beam / c->nu;
+    r.cf = wisei_schoenherr(r.re);
+    cfb = r.cf + c->dcf;
+    r.df = 0.5 * c->rho_drag * r.vm * r.vm * r.lambda * c->beam * c->beam * cfb / cos(c->deadrise);
+    r.drag = c->displacement * tan(r.trim) + r.df / cos(r.trim);
+    *out = r;
+    return WISE_OK;
+}

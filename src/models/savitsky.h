@@ -1,0 +1,10 @@
+/* Unchecked forms of the planing formulas for the hydrodynamics model (internal). */
+#ifndef WISE_MODELS_SAVITSKY_H
+#define WISE_MODELS_SAVITSKY_H
+
+double wisei_schoenherr(double re);
+double wisei_savitsky_cl0(double tau_deg, double lambda, double cv);
+double wisei_savitsky_clbeta(double cl0, double beta_deg);
+double wisei_savitsky_centre(double lambda, double cv);
+
+#endif
