@@ -49,15 +49,21 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 BENCH_SRC := $(sort $(wildcard bench/*.c))
 BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
 EXAMPLES := $(BUILD)/examples/link_and_step
+CLI_SRC := $(sort $(wildcard src/cli/*.c))
+CLI := $(BUILD)/wise
 
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
 .PHONY: all lib examples check test-run datagen-check header-check symbols-check install-check abi-check \
-        abi-baseline bench run hydro-tables hull-report install install-lib install-headers install-pc uninstall clean \
+        abi-baseline bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
-all: lib examples
+all: lib examples $(CLI)
+
+$(CLI): $(CLI_SRC) $(wildcard src/cli/*.h) $(STATIC)
+	@$(if $(V),:,echo "  LINK    $@")
+	$(Q)$(CC) $(ALL_CFLAGS) $(CLI_SRC) -o $@ $(ALL_LDFLAGS) $(STATIC) -lm
 
 lib: $(STATIC) $(BUILD)/libwise.so
 
@@ -193,7 +199,11 @@ run: $(EXAMPLES)
 	./$(BUILD)/examples/link_and_step
 
 # --- install ---------------------------------------------------------------------------------
-install: install-lib install-headers install-pc
+install: install-lib install-headers install-pc install-bin
+
+install-bin: $(CLI)
+	install -d $(DESTDIR)$(BINDIR)
+	install -m 755 $(CLI) $(DESTDIR)$(BINDIR)/wise
 
 install-lib: lib
 	install -d $(DESTDIR)$(LIBDIR)
@@ -215,6 +225,7 @@ uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libwise.a $(DESTDIR)$(LIBDIR)/libwise.so.$(VERSION) \
 	      $(DESTDIR)$(LIBDIR)/$(SONAME) $(DESTDIR)$(LIBDIR)/libwise.so $(DESTDIR)$(PKGCONFIGDIR)/wise.pc
 	rm -rf $(DESTDIR)$(INCLUDEDIR)/wise
+	rm -f $(DESTDIR)$(BINDIR)/wise
 
 clean:
 	rm -rf $(BUILD)

@@ -24,5 +24,7 @@
 #include "hull.h"
 #include "hydro.h"
 #include "wise8.h"
+#include "linear.h"
+#include "trim.h"
 
 #endif /* WISE_WISE_H */

@@ -144,6 +144,7 @@ static void planing(const wise_hydro_def *d, const wise_condition *c, const wise
     tdeg = tau * DEG_PER_RAD;
     cl0d = pow(tdeg, 1.1) * 0.0120 * sqrt(s->lambda);
     cl0 = wisei_savitsky_cl0(tdeg, s->lambda, cv);
+    if (!(cl0 > 0.0)) return; /* trim or lambda too small to count (underflow) */
     clb = fmax(0.0, wisei_savitsky_clbeta(cl0, s->deadrise * DEG_PER_RAD));
     lift = 0.5 * d->water_density * V * V * s->beam * s->beam * clb * (cl0d / cl0) * fade;
     add_at(w, r, v3_scale(n_out, -lift / cos(tau)));

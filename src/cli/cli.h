@@ -1,0 +1,16 @@
+/* The wise program's commands. */
+#ifndef WISE_CLI_CLI_H
+#define WISE_CLI_CLI_H
+
+#include <wise/wise.h>
+#include "args.h"
+
+int cmd_trim(int argc, char **argv, int modes);
+
+/* The craft options every command shares (--thrust, --hydro, --sea-level): the table entries
+ * and their reading into WiSE-8 options. */
+#define CLI_CRAFT_OPTIONS {"thrust", 1, NULL}, {"hydro", 1, NULL}, {"sea-level", 0, NULL}, {"rates", 1, NULL}
+int cli_craft(const cli_option *opts, int nopts, wise_craft **out);
+extern const char cli_craft_help[];
+
+#endif

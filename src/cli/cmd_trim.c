@@ -1,0 +1,140 @@
+/* wise trim / wise modes: steady flight or rest, and the linear modes about it. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+static const char trim_help[] =
+    "usage: wise trim [--speed V] [--height H] [--mass M] [--turn-rate DEG_S | --bank DEG | --rest]\n"
+    "       wise modes [the same options]\n"
+    "\n"
+    "Trims the WiSE-8: straight level flight at airspeed V (m/s, default 40) and height H (m above\n"
+    "the floating height, default 1.7), a steady coordinated level turn at a turn rate (deg/s,\n"
+    "positive right) or bank (deg), or floating at rest (--rest). Prints one 'label: value unit'\n"
+    "line per result; 'wise modes' then prints the craft's modes about that trim.\n"
+    "\n"
+    "  --speed V             airspeed, m/s (1 to 100)\n"
+    "  --height H            height H, m (0 to 50)\n"
+    "  --mass M              mass, kg (default 3200)\n"
+    "  --turn-rate DEG_S     trim a turn at this rate\n"
+    "  --bank DEG            trim a turn at this bank\n"
+    "  --rest                trim floating at rest\n";
+
+static void print_trim(const wise_trim_request *r, const wise_trim_result *o)
+{
+    if (r->kind == WISE_TRIM_REST) {
+        printf("height: %.4f m\n", o->height);
+        printf("theta: %.3f deg\n", o->theta / DEG);
+    } else {
+        printf("alpha: %.3f deg\n", o->alpha / DEG);
+        printf("theta: %.3f deg\n", o->theta / DEG);
+        if (r->kind == WISE_TRIM_TURN) {
+            printf("bank: %.3f deg\n", o->phi / DEG);
+            printf("sideslip: %.3f deg\n", o->beta / DEG);
+            printf("turn rate: %.4f deg/s\n", o->turn_rate / DEG);
+            printf("turn radius: %.1f m\n", r->airspeed / fabs(o->turn_rate));
+        }
+        printf("elevator: %.3f deg\n", o->controls.elevator / DEG);
+        printf("aileron: %.3f deg\n", o->controls.aileron / DEG);
+        printf("rudder: %.3f deg\n", o->controls.rudder / DEG);
+        printf("power: %.4f\n", o->controls.power);
+        printf("thrust: %.1f N\n", o->thrust);
+    }
+    printf("residual: %.2e m/s^2\n", o->residual);
+    printf("iterations: %d\n", o->iterations);
+}
+
+static void print_modes(const wise_mode *m, size_t n)
+{
+    size_t k;
+    printf("%-26s %10s %10s %9s %8s %9s %9s\n", "mode", "real 1/s", "imag 1/s", "wn rad/s", "zeta",
+           "period s", "t_half s");
+    for (k = 0; k < n; k++) {
+        char half[32];
+        if (m[k].time_to_half > 0) snprintf(half, sizeof half, "%.2f", m[k].time_to_half);
+        else if (m[k].time_to_double > 0) snprintf(half, sizeof half, "x2 %.2f", m[k].time_to_double);
+        else snprintf(half, sizeof half, "-");
+        printf("%-26s %10.4f %10.4f %9.4f %8.3f %9.2f %9s\n", wise_mode_name(m[k].kind), m[k].re, m[k].im,
+               m[k].omega_n, m[k].zeta, m[k].period, half);
+    }
+    printf("(t_half: time to half amplitude; 'x2': an unstable root, time to double)\n");
+}
+
+int cmd_trim(int argc, char **argv, int modes)
+{
+    cli_option o[] = {{"speed", 1, NULL}, {"height", 1, NULL}, {"mass", 1, NULL}, {"turn-rate", 1, NULL},
+                      {"bank", 1, NULL}, {"rest", 0, NULL}, {"help", 0, NULL}, CLI_CRAFT_OPTIONS};
+    const int n = (int)(sizeof o / sizeof o[0]);
+    const char *cmd = modes ? "modes" : "trim", *pos[1];
+    int npos;
+    wise_trim_request r = wise_trim_request_default();
+    wise_trim_result res = wise_trim_result_default();
+    wise_craft *craft = NULL;
+    wise_state *s = NULL;
+    wise_status st;
+    double v;
+    if (!cli_parse(argc, argv, 2, o, n, pos, 0, &npos, cmd)) return 2;
+    if (cli_get(o, n, "help")) {
+        fputs(trim_help, stdout);
+        fputs(cli_craft_help, stdout);
+        return 0;
+    }
+    if (cli_get(o, n, "speed")) {
+        if (!cli_number(cli_get(o, n, "speed"), "speed", 1, 100, &r.airspeed)) return 2;
+    }
+    if (cli_get(o, n, "height")) {
+        if (!cli_number(cli_get(o, n, "height"), "height", 0, 50, &r.height)) return 2;
+    }
+    if (cli_get(o, n, "mass")) {
+        if (!cli_number(cli_get(o, n, "mass"), "mass", 100, 100000, &r.mass)) return 2;
+    }
+    if ((cli_get(o, n, "turn-rate") != NULL) + (cli_get(o, n, "bank") != NULL) + (cli_get(o, n, "rest") != NULL) > 1) {
+        fprintf(stderr, "wise %s: --turn-rate, --bank and --rest exclude each other\n", cmd);
+        return 2;
+    }
+    if (cli_get(o, n, "turn-rate")) {
+        if (!cli_number(cli_get(o, n, "turn-rate"), "turn-rate", -60, 60, &v)) return 2;
+        if (v == 0) {
+            fprintf(stderr, "wise %s: --turn-rate must not be 0 (that is level flight)\n", cmd);
+            return 2;
+        }
+        r.kind = WISE_TRIM_TURN;
+        r.turn_rate = v * DEG;
+    }
+    if (cli_get(o, n, "bank")) {
+        if (!cli_number(cli_get(o, n, "bank"), "bank", -75, 75, &v)) return 2;
+        r.kind = WISE_TRIM_TURN;
+        r.bank = v * DEG;
+        if (v == 0) r.kind = WISE_TRIM_LEVEL;
+    }
+    if (cli_get(o, n, "rest")) r.kind = WISE_TRIM_REST;
+    if (!cli_craft(o, n, &craft)) return 2;
+    wise_state_create(craft, &s);
+    st = wise_trim(craft, &r, &res, s);
+    if (st != WISE_OK) {
+        fprintf(stderr, "wise %s: no trim: %s (best residual %.2e m/s^2 after %d iterations)\n", cmd,
+                wise_status_str(st), res.residual, res.iterations);
+        wise_state_destroy(s);
+        wise_craft_destroy(craft);
+        return 1;
+    }
+    print_trim(&r, &res);
+    if (modes) {
+        wise_mode m[WISE_MAX_MODES];
+        size_t count;
+        st = wise_modes(craft, s, m, &count);
+        if (st != WISE_OK) {
+            fprintf(stderr, "wise modes: %s\n", wise_status_str(st));
+            wise_state_destroy(s);
+            wise_craft_destroy(craft);
+            return 1;
+        }
+        printf("\n");
+        print_modes(m, count);
+    }
+    wise_state_destroy(s);
+    wise_craft_destroy(craft);
+    return 0;
+}

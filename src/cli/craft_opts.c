@@ -1,0 +1,42 @@
+/* The craft options shared by the commands. */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+const char cli_craft_help[] =
+    "  --thrust esdu|vp      thrust law: the ESDU table (default) or velocity-proportional\n"
+    "  --hydro hull|tables   hydrodynamics: the hull mesh (default) or the hydrostatic tables\n"
+    "  --rates per-rad-s|nondimensional   how Table D.4's rate derivatives are read (default per-rad-s)\n"
+    "  --sea-level           the thesis' constant sea-level air instead of the ISA troposphere\n";
+
+int cli_craft(const cli_option *opts, int nopts, wise_craft **out)
+{
+    wise_wise8_options o = wise_wise8_options_default();
+    const char *t = cli_get(opts, nopts, "thrust"), *h = cli_get(opts, nopts, "hydro"),
+               *r = cli_get(opts, nopts, "rates");
+    wise_status st;
+    if (t && strcmp(t, "esdu") == 0) o.thrust = WISE_THRUST_TABLE;
+    else if (t && strcmp(t, "vp") == 0) o.thrust = WISE_THRUST_VELOCITY_PROPORTIONAL;
+    else if (t) {
+        fprintf(stderr, "wise: --thrust must be esdu or vp, not '%s'\n", t);
+        return 0;
+    }
+    if (h && strcmp(h, "hull") == 0) o.hydro = WISE_WISE8_HYDRO_HULL;
+    else if (h && strcmp(h, "tables") == 0) o.hydro = WISE_WISE8_HYDRO_TABLES;
+    else if (h) {
+        fprintf(stderr, "wise: --hydro must be hull or tables, not '%s'\n", h);
+        return 0;
+    }
+    if (r && strcmp(r, "per-rad-s") == 0) o.rates = WISE_RATES_PER_RAD_S;
+    else if (r && strcmp(r, "nondimensional") == 0) o.rates = WISE_RATES_NONDIMENSIONAL;
+    else if (r) {
+        fprintf(stderr, "wise: --rates must be per-rad-s or nondimensional, not '%s'\n", r);
+        return 0;
+    }
+    o.sea_level_air = cli_get(opts, nopts, "sea-level") != NULL;
+    if ((st = wise_wise8_create(&o, out)) != WISE_OK) {
+        fprintf(stderr, "wise: cannot build the WiSE-8: %s\n", wise_status_str(st));
+        return 0;
+    }
+    return 1;
+}

@@ -1,0 +1,34 @@
+/* wise: fly the WiSE-8 from the command line (see 'wise --help'). */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+static const char help[] =
+    "usage: wise COMMAND [OPTIONS]\n"
+    "\n"
+    "Six-degree-of-freedom simulation of the WiSE-8 wing-in-surface-effect craft.\n"
+    "\n"
+    "commands:\n"
+    "  trim            trim steady level flight, a coordinated turn, or rest on the water\n"
+    "  modes           trim, then the craft's linear modes about that condition\n"
+    "  version         the library's version\n"
+    "\n"
+    "'wise COMMAND --help' explains each command and its options. Units: SI, angles in degrees\n"
+    "on the command line; H is the height above the craft's floating height.\n";
+
+int main(int argc, char **argv)
+{
+    const char *cmd = argc > 1 ? argv[1] : NULL;
+    if (!cmd || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
+        fputs(help, cmd ? stdout : stderr);
+        return cmd ? 0 : 2;
+    }
+    if (strcmp(cmd, "version") == 0 || strcmp(cmd, "--version") == 0) {
+        printf("wise %s (libwise %s)\n", WISE_VERSION_STRING, wise_version_string());
+        return 0;
+    }
+    if (strcmp(cmd, "trim") == 0) return cmd_trim(argc, argv, 0);
+    if (strcmp(cmd, "modes") == 0) return cmd_trim(argc, argv, 1);
+    fprintf(stderr, "wise: unknown command '%s' (see 'wise --help')\n", cmd);
+    return 2;
+}
