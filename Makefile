@@ -32,7 +32,7 @@ ALL_CFLAGS := $(BASE_CFLAGS) $(OPT) $(SAN_FLAGS) $(CFLAGS)
 LIB_CFLAGS := $(ALL_CFLAGS) -fPIC -fvisibility=hidden
 ALL_LDFLAGS := $(SAN_FLAGS) $(LDFLAGS)
 
-LIB_SRC := $(sort $(wildcard src/core/*.c src/env/*.c src/models/*.c src/analysis/*.c src/io/*.c))
+LIB_SRC := $(sort $(wildcard src/core/*.c src/env/*.c src/models/*.c src/analysis/*.c src/io/*.c src/run/*.c))
 # The WiSE-8's tables, validated and turned into C by tools/datagen at build time.
 DATA_CSV := $(sort $(wildcard data/wise8/*.csv))
 DATAGEN := $(BUILD)/tools/datagen

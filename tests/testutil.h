@@ -36,6 +36,8 @@
                                wise_status_name(w_));                                              \
     } while (0)
 
+static inline double v3_len(wise_vec3 v) { return sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
 static inline wise_vec3 tv3(double x, double y, double z)
 {
     wise_vec3 v = {x, y, z};

@@ -49,6 +49,8 @@ typedef struct wise_craft_def {
     double quat_gain;             /* K of eq. 2-13, 1/s, >= 0: drives |q| back to 1 */
     double g;                     /* gravitational acceleration given to the models, m/s^2 */
     wise_control_limits limits;   /* control deflection limits */
+    double hull_beam;             /* chine beam for the velocity coefficient Cv = V/sqrt(g b), m;
+                                     0: no hull (Cv is recorded as 0) */
 } wise_craft_def;
 
 /* A definition with safe defaults: 1 kg, unit inertia, zero inertia rate, S = c = b = 1 m,

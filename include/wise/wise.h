@@ -26,5 +26,6 @@
 #include "wise8.h"
 #include "linear.h"
 #include "trim.h"
+#include "run.h"
 
 #endif /* WISE_WISE_H */

@@ -54,10 +54,11 @@ static wise_status load_def(wise_craft *c, const wise_craft_def *def)
     if (!isfinite(def->mass) || !inertia_finite(&def->inertia) ||
         !inertia_finite(&def->inertia_rate) || !isfinite(def->wing_area) ||
         !isfinite(def->chord) || !isfinite(def->span) || !isfinite(def->float_height) ||
-        !isfinite(def->quat_gain) || !isfinite(def->g) || !limits_finite(&def->limits))
+        !isfinite(def->quat_gain) || !isfinite(def->g) || !limits_finite(&def->limits) ||
+        !isfinite(def->hull_beam))
         return WISE_E_NONFINITE;
     if (!(def->mass > 0.0)) return WISE_E_MASS;
-    if (def->wing_area < 0.0 || def->chord < 0.0 || def->span < 0.0 || def->quat_gain < 0.0 ||
+    if (def->wing_area < 0.0 || def->chord < 0.0 || def->span < 0.0 || def->quat_gain < 0.0 || def->hull_beam < 0.0 ||
         !(def->g > 0.0) || !limits_ordered(&def->limits))
         return WISE_E_RANGE;
     c->def = *def;

@@ -54,6 +54,7 @@ wise_status wise_wise8_craft_def(wise_craft_def *out)
     d.limits.aileron_max = rec(mg, "aileron_limit");
     d.limits.rudder_max = rec(mg, "rudder_limit");
     if ((st = wisei_wise8_float_height(&d.float_height)) != WISE_OK) return st;
+    d.hull_beam = rec("hull", "beam");
     d.limits.elevator_min = -d.limits.elevator_max;
     d.limits.aileron_min = -d.limits.aileron_max;
     d.limits.rudder_min = -d.limits.rudder_max;

@@ -1,0 +1,62 @@
+/* Run benchmark: the WiSE-8's take-off (35 s, RK4 at 1 ms) with the CSV recorder off and on at
+ * 50 Hz, and with RK45. Prints steps per second and the recorder's cost; asserts nothing. */
+#include <math.h>
+#include <stdio.h>
+#include <wise/wise.h>
+#include "bench.h"
+
+static double fly(int integrator, const char *csv, long *steps)
+{
+    wise_craft *c = NULL;
+    wise_craft_def d = wise_craft_def_default();
+    wise_state *s = NULL;
+    wise_schedule *sc = NULL;
+    const double tp[1] = {0}, vp[1] = {1}, te[2] = {0, 25}, ve[2] = {0, -12 * 3.14159265358979323846 / 180};
+    wise_run_def rd = wise_run_def_default();
+    wise_run_result r = wise_run_result_default();
+    wise_sink sink = wise_sink_default();
+    double t0, t1;
+    wise_wise8_create(NULL, &c);
+    wise_craft_get_def(c, &d);
+    wise_state_create(c, &s);
+    wise_state_set_pos_ned(s, (wise_vec3){0, 0, -d.float_height});
+    wise_schedule_create(&sc);
+    wise_schedule_set(sc, WISE_CHANNEL_POWER, tp, vp, 1, WISE_INTERP_STEP);
+    wise_schedule_set(sc, WISE_CHANNEL_ELEVATOR, te, ve, 2, WISE_INTERP_STEP);
+    rd.t_end = 35.0;
+    rd.integrator = integrator;
+    rd.dt = integrator == WISE_INTEGRATOR_RK4 ? 1e-3 : 0.01;
+    rd.rtol = 1e-7;
+    rd.atol = 1e-8;
+    rd.schedule = sc;
+    if (csv) {
+        wise_sink_csv(csv, 1, &sink);
+        rd.sink = &sink;
+        rd.output_rate = 50.0;
+    }
+    t0 = bench_now();
+    wise_run(c, s, &rd, &r);
+    t1 = bench_now();
+    if (csv) {
+        wise_sink_close(&sink);
+        remove(csv);
+    }
+    *steps = r.steps;
+    wise_schedule_destroy(sc);
+    wise_state_destroy(s);
+    wise_craft_destroy(c);
+    return t1 - t0;
+}
+
+int main(void)
+{
+    long n0, n1, n2;
+    double off = fly(WISE_INTEGRATOR_RK4, NULL, &n0), on = fly(WISE_INTEGRATOR_RK4, "/tmp/wise-bench-run.csv", &n1);
+    double rk45 = fly(WISE_INTEGRATOR_RK45, NULL, &n2);
+    printf("== bench_run (the take-off, 35 s of flight; one core)\n");
+    printf("%-34s %12.0f RK4 steps/s  (%.3f s wall, real time x %.0f)\n", "recorder off", n0 / off, off, 35.0 / off);
+    printf("%-34s %12.0f RK4 steps/s  (%.3f s wall, the recorder costs %.1f %%)\n", "recorder on, CSV at 50 Hz", n1 / on, on,
+           100.0 * (on - off) / off);
+    printf("%-34s %12ld steps in %.3f s wall (real time x %.0f)\n", "RK45, rtol 1e-7", n2, rk45, 35.0 / rk45);
+    return 0;
+}

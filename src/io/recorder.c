@@ -1,0 +1,177 @@
+/* The recorder: what a run writes at each output time (the thesis' plots and avionics block),
+ * and the CSV sink. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "wise/run.h"
+#include "core/internal.h"
+#include "core/vec.h"
+#include "recorder.h"
+
+#define RAD2DEG (180.0 / WISEI_PI)
+#define KNOT 0.514444444444444   /* m/s */
+#define FPM (60.0 / 0.3048)      /* (m/s) -> ft/min */
+
+wise_sink wise_sink_default(void)
+{
+    wise_sink s;
+    memset(&s, 0, sizeof s);
+    s.size = sizeof s;
+    return s;
+}
+
+void wise_sink_close(wise_sink *sink)
+{
+    if (!sink) return;
+    if (sink->close) sink->close(sink->ctx);
+    *sink = wise_sink_default();
+}
+
+/* Fills a record from an evaluation (the run and wise_record_state share it). */
+void wisei_record_fill(const wise_craft *craft, const wisei_eval_out *ev, wise_record *r)
+{
+    const wise_condition *c = &ev->cond;
+    double vn = v3_norm(c->vel_ned), sf = sin(c->euler.phi), cf = cos(c->euler.phi), ct = cos(c->euler.theta);
+    int i;
+    r->time = c->time;
+    r->pos_ned = c->pos_ned;
+    r->height = c->height;
+    r->altitude = c->altitude;
+    r->vel_body = c->vel_body;
+    r->airspeed = c->airspeed;
+    r->alpha = c->alpha;
+    r->beta = c->beta;
+    r->gamma = vn > 0.0 ? asin(fmax(-1.0, fmin(1.0, -c->vel_ned.z / vn))) : 0.0;
+    r->euler = c->euler;
+    r->rates_body = c->rates_body;
+    r->cv = craft->def.hull_beam > 0.0 ? c->airspeed / sqrt(c->g * craft->def.hull_beam) : 0.0;
+    r->mass = c->mass;
+    r->controls = c->controls;
+    for (i = 0; i < WISE_SLOT_COUNT; i++) r->slot[i] = ev->forces.slot[i];
+    r->fuel_flow = ev->forces.fuel_flow;
+    r->airspeed_kt = c->airspeed / KNOT;
+    r->altitude_m = c->altitude;
+    r->vertical_speed_fpm = -c->vel_ned.z * FPM;
+    r->heading_deg = fmod(c->euler.psi * RAD2DEG + 360.0, 360.0);
+    r->bank_deg = c->euler.phi * RAD2DEG;
+    r->path_angle_deg = r->gamma * RAD2DEG;
+    r->sideslip_deg = c->beta * RAD2DEG;
+    /* eq. 2-2: psi' */
+    r->turn_rate_dps = fabs(ct) > 1e-9 ? (c->rates_body.y * sf + c->rates_body.z * cf) / ct * RAD2DEG : 0.0;
+}
+
+wise_status wise_record_state(const wise_craft *craft, const wise_state *state, wise_record *rec)
+{
+    wisei_eval_out ev;
+    wise_record r;
+    wise_status st;
+    size_t n;
+    if (!craft || !state || !rec) return WISE_E_NULL;
+    n = rec->size;
+    if (!wisei_size_ok(n, sizeof r, sizeof r)) return WISE_E_SIZE;
+    if ((st = wisei_eval(craft, state->time, state->y, &state->controls, NULL, &ev)) != WISE_OK) return st;
+    memset(&r, 0, sizeof r);
+    r.size = n;
+    wisei_record_fill(craft, &ev, &r);
+    memcpy(rec, &r, n);
+    return WISE_OK;
+}
+
+/* ---- the CSV sink ------------------------------------------------------------------------ */
+
+typedef struct csv_sink {
+    FILE *f;
+    char *path, *tmp;
+    int failed;
+} csv_sink;
+
+static const char *const slot_prefix[WISE_SLOT_COUNT] = {"aero", "hydro", "prop", "gravity"};
+
+static void write_header(FILE *f)
+{
+    int i;
+    fputs("time [s],x [m],y [m],z [m],H [m],altitude [m],u [m/s],v [m/s],w [m/s],V [m/s],"
+          "alpha [deg],beta [deg],gamma [deg],phi [deg],theta [deg],psi [deg],p [deg/s],q [deg/s],r [deg/s],"
+          "Cv [1],mass [kg],elevator [deg],aileron [deg],rudder [deg],power [fraction]", f);
+    for (i = 0; i < WISE_SLOT_COUNT; i++)
+        fprintf(f, ",%s Fx [N],%s Fy [N],%s Fz [N],%s Mx [N m],%s My [N m],%s Mz [N m]", slot_prefix[i],
+                slot_prefix[i], slot_prefix[i], slot_prefix[i], slot_prefix[i], slot_prefix[i]);
+    fputs(",fuel flow [kg/s],airspeed [kt],altimeter [m],vertical speed [ft/min],heading [deg],bank [deg],"
+          "flight path [deg],sideslip [deg],turn rate [deg/s]\n", f);
+}
+
+static wise_status csv_write(void *ctx, const wise_record *r)
+{
+    csv_sink *s = (csv_sink *)ctx;
+    FILE *f = s->f;
+    int i;
+    fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", r->time, r->pos_ned.x, r->pos_ned.y,
+            r->pos_ned.z, r->height, r->altitude, r->vel_body.x, r->vel_body.y, r->vel_body.z, r->airspeed);
+    fprintf(f, ",%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", r->alpha * RAD2DEG, r->beta * RAD2DEG,
+            r->gamma * RAD2DEG, r->euler.phi * RAD2DEG, r->euler.theta * RAD2DEG, r->euler.psi * RAD2DEG,
+            r->rates_body.x * RAD2DEG, r->rates_body.y * RAD2DEG, r->rates_body.z * RAD2DEG);
+    fprintf(f, ",%.5f,%.4f,%.5f,%.5f,%.5f,%.5f", r->cv, r->mass, r->controls.elevator * RAD2DEG,
+            r->controls.aileron * RAD2DEG, r->controls.rudder * RAD2DEG, r->controls.power);
+    for (i = 0; i < WISE_SLOT_COUNT; i++)
+        fprintf(f, ",%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", r->slot[i].force.x, r->slot[i].force.y, r->slot[i].force.z,
+                r->slot[i].moment.x, r->slot[i].moment.y, r->slot[i].moment.z);
+    fprintf(f, ",%.6f,%.4f,%.4f,%.3f,%.4f,%.4f,%.4f,%.4f,%.5f\n", r->fuel_flow, r->airspeed_kt, r->altitude_m,
+            r->vertical_speed_fpm, r->heading_deg, r->bank_deg, r->path_angle_deg, r->sideslip_deg,
+            r->turn_rate_dps);
+    if (ferror(f)) {
+        s->failed = 1;
+        return WISE_E_IO;
+    }
+    return WISE_OK;
+}
+
+static void csv_close(void *ctx)
+{
+    csv_sink *s = (csv_sink *)ctx;
+    if (!s) return;
+    if (s->f) {
+        if (fclose(s->f) != 0) s->failed = 1;
+        if (!s->failed) {
+            if (rename(s->tmp, s->path) != 0) remove(s->tmp);
+        } else {
+            remove(s->tmp);
+        }
+    }
+    free(s->path);
+    free(s->tmp);
+    free(s);
+}
+
+wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out)
+{
+    csv_sink *s;
+    FILE *probe;
+    size_t n;
+    if (!path || !out) return WISE_E_NULL;
+    if (!overwrite && (probe = fopen(path, "r")) != NULL) {
+        fclose(probe);
+        return WISE_E_EXISTS;
+    }
+    s = (csv_sink *)calloc(1, sizeof *s);
+    n = strlen(path);
+    if (!s || !(s->path = (char *)malloc(n + 1)) || !(s->tmp = (char *)malloc(n + 6))) {
+        if (s) { free(s->path); free(s); }
+        return WISE_E_NOMEM;
+    }
+    memcpy(s->path, path, n + 1);
+    memcpy(s->tmp, path, n);
+    memcpy(s->tmp + n, ".part", 6);
+    s->f = fopen(s->tmp, "w");
+    if (!s->f) {
+        csv_close(s);
+        return WISE_E_IO;
+    }
+    write_header(s->f);
+    *out = wise_sink_default();
+    out->ctx = s;
+    out->write = csv_write;
+    out->close = csv_close;
+    return WISE_OK;
+}

@@ -1,0 +1,154 @@
+/* The built-in pilot: bank, sideslip, height, airspeed and heading holds, each a PID loop with
+ * anti-windup, sampled by the run at its rate. The gains are for the WiSE-8 at 40 m/s (its
+ * linear model: roll control 5.2 rad/s^2 per rad of aileron, yaw -0.76 per rad of rudder,
+ * pitch -15.3 per rad of elevator, Cn_beta < 0) and are scaled by q40 / q, within 0.25 to 4. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "wise/run.h"
+#include "core/internal.h"
+#include "core/vec.h"
+
+typedef struct pilot {
+    wise_pilot_def d;
+    wise_control_limits lim;
+    double i_bank, i_beta, i_height, i_speed; /* integrators */
+    int height_on;                            /* the height hold has started */
+    double theta_ref;                         /* pitch when it started, rad */
+} pilot;
+
+wise_control_law wise_control_law_default(void)
+{
+    wise_control_law l;
+    memset(&l, 0, sizeof l);
+    l.size = sizeof l;
+    l.rate = 100.0;
+    return l;
+}
+
+void wise_control_law_release(wise_control_law *law)
+{
+    if (!law) return;
+    if (law->release) law->release(law->ctx);
+    *law = wise_control_law_default();
+}
+
+wise_pilot_def wise_pilot_def_default(void)
+{
+    wise_pilot_def d;
+    memset(&d, 0, sizeof d);
+    d.size = sizeof d;
+    d.rate = 100.0;
+    d.bank_kp = 0.4;   d.bank_kd = 0.25;  d.bank_ki = 0.05;
+    d.beta_kp = 2.0;   d.beta_kr = 1.5;   d.beta_ki = 0.5;
+    d.pitch_kp = 0.6;  d.pitch_kq = 0.25;
+    d.height_kp = 0.04; d.height_kd = 0.06; d.height_ki = 0.01;
+    d.speed_kp = 0.1;  d.speed_ki = 0.005;
+    d.heading_kp = 1.0;
+    d.max_bank = 30.0 * WISEI_DEG;
+    d.max_pitch = 10.0 * WISEI_DEG;
+    return d;
+}
+
+static int active(const wise_hold *h, double t) { return h->enabled && t >= h->t_start && t <= h->t_end; }
+
+static double clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
+
+/* PID output u = base + k * (p_term + ki * integral) within [lo, hi]; the integral grows only
+ * while the output is inside its limits (anti-windup). */
+static double pid(double base, double scale, double pd, double ki, double *integ, double e, double dt,
+                  double lo, double hi)
+{
+    double trial = *integ + e * dt, u = base + scale * (pd + ki * trial);
+    if (u > lo && u < hi) *integ = trial;
+    else u = base + scale * (pd + ki * *integ);
+    return clampd(u, lo, hi);
+}
+
+static wise_status pilot_update(void *ctx, const wise_condition *c, double dt, const wise_controls *in,
+                                wise_controls *out)
+{
+    pilot *p = (pilot *)ctx;
+    const wise_pilot_def *d = &p->d;
+    double t = c->time, q = 0.5 * c->air.density * c->airspeed * c->airspeed;
+    double q40 = 0.5 * 1.225 * 40.0 * 40.0, scale = clampd(q > 0 ? q40 / q : 4.0, 0.25, 4.0);
+    *out = *in;
+    if (active(&d->bank, t) || active(&d->heading, t)) {
+        double target = d->bank.target, e;
+        if (active(&d->heading, t)) {
+            double err = remainder(d->heading.target - c->euler.psi, 2.0 * WISEI_PI);
+            target = clampd(d->heading_kp * err, -d->max_bank, d->max_bank);
+        }
+        e = target - c->euler.phi;
+        out->aileron = pid(in->aileron, scale, d->bank_kp * e - d->bank_kd * c->rates_body.x, d->bank_ki,
+                           &p->i_bank, e, dt, p->lim.aileron_min, p->lim.aileron_max);
+    }
+    if (active(&d->sideslip, t)) {
+        /* Cn_delta_r < 0: a rudder to the left (negative) yaws the nose right and reduces beta */
+        double e = d->sideslip.target - c->beta;
+        out->rudder = pid(in->rudder, scale, d->beta_kp * e + d->beta_kr * c->rates_body.z, d->beta_ki,
+                          &p->i_beta, e, dt, p->lim.rudder_min, p->lim.rudder_max);
+    }
+    if (active(&d->height, t)) {
+        double e = d->height.target - c->height, hdot = -c->vel_ned.z, cmd, trial;
+        if (!p->height_on) {
+            p->height_on = 1;
+            p->theta_ref = c->euler.theta;
+        }
+        trial = p->i_height + e * dt;
+        cmd = p->theta_ref + d->height_kp * e - d->height_kd * hdot + d->height_ki * trial;
+        if (fabs(cmd) < d->max_pitch) p->i_height = trial;
+        cmd = clampd(p->theta_ref + d->height_kp * e - d->height_kd * hdot + d->height_ki * p->i_height,
+                     -d->max_pitch, d->max_pitch);
+        /* a positive elevator pitches nose down (Cm_delta_e < 0): up when below the command */
+        out->elevator = clampd(in->elevator + scale * (d->pitch_kp * (c->euler.theta - cmd) + d->pitch_kq * c->rates_body.y),
+                               p->lim.elevator_min, p->lim.elevator_max);
+    }
+    if (active(&d->airspeed, t)) {
+        double e = d->airspeed.target - c->airspeed;
+        out->power = pid(in->power, 1.0, d->speed_kp * e, d->speed_ki, &p->i_speed, e, dt, 0.0, 1.0);
+    }
+    return WISE_OK;
+}
+
+static void pilot_reset(void *ctx)
+{
+    pilot *p = (pilot *)ctx;
+    p->i_bank = p->i_beta = p->i_height = p->i_speed = 0.0;
+    p->height_on = 0;
+    p->theta_ref = 0.0;
+}
+
+static void pilot_release(void *ctx) { free(ctx); }
+
+wise_status wise_pilot_create(const wise_pilot_def *def, const wise_control_limits *limits, wise_control_law *out)
+{
+    pilot *p;
+    const double *g;
+    size_t i, ng;
+    if (!def || !out) return WISE_E_NULL;
+    if (!wisei_size_ok(def->size, sizeof *def, sizeof *def)) return WISE_E_SIZE;
+    g = &def->rate;
+    ng = (size_t)(&def->max_pitch - &def->rate) + 1; /* rate .. max_pitch are all doubles */
+    if (!wisei_all_finite(g, ng)) return WISE_E_NONFINITE;
+    if (!(def->rate > 0.0)) return WISE_E_RANGE;
+    for (i = 1; i < ng; i++)
+        if (g[i] < 0.0) return WISE_E_RANGE;
+    p = (pilot *)calloc(1, sizeof *p);
+    if (!p) return WISE_E_NOMEM;
+    p->d = *def;
+    if (limits) {
+        p->lim = *limits;
+    } else {
+        wise_craft_def cd = wise_craft_def_default();
+        p->lim = cd.limits;
+    }
+    *out = wise_control_law_default();
+    out->name = "pilot";
+    out->ctx = p;
+    out->update = pilot_update;
+    out->reset = pilot_reset;
+    out->release = pilot_release;
+    out->rate = def->rate;
+    return WISE_OK;
+}

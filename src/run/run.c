@@ -1,0 +1,291 @@
+/* The run loop: control samples, schedule breakpoints, RK4 or Dormand-Prince steps, events on
+ * the dense output, and records at the output rate. */
+#include <math.h>
+#include <string.h>
+#include "wise/run.h"
+#include "core/integrate.h"
+#include "core/vec.h"
+#include "io/recorder.h"
+#include "schedule.h"
+
+#define MAX_EVENTS 16
+
+wise_run_def wise_run_def_default(void)
+{
+    wise_run_def d;
+    memset(&d, 0, sizeof d);
+    d.size = sizeof d;
+    d.integrator = WISE_INTEGRATOR_RK4;
+    d.dt = 1e-3;
+    d.rtol = 1e-8;
+    d.atol = 1e-9;
+    d.max_step = 0.05;
+    return d;
+}
+
+wise_run_result wise_run_result_default(void)
+{
+    wise_run_result r;
+    memset(&r, 0, sizeof r);
+    r.size = sizeof r;
+    return r;
+}
+
+typedef struct run {
+    const wise_craft *craft;
+    const wise_run_def *def;
+    wise_run_result *res;
+    wise_controls base, u; /* the state's own controls; those in force */
+    double period;         /* control sample period, s */
+    double next_output;
+    double g_prev[MAX_EVENTS];
+} run;
+
+/* Where the controls sampled at t stop holding: the next sample, breakpoint or the end. */
+static double hold_end(const run *r, double t, double next_sample)
+{
+    return fmin(r->def->t_end, fmin(next_sample, wisei_schedule_next_break(r->def->schedule, t)));
+}
+
+static wise_status check_def(const wise_craft *c, const wise_state *s, const wise_run_def *d)
+{
+    size_t i;
+    if (!wisei_size_ok(d->size, sizeof *d, sizeof *d)) return WISE_E_SIZE;
+    if (!isfinite(d->t_end) || !isfinite(d->dt) || !isfinite(d->rtol) || !isfinite(d->atol) ||
+        !isfinite(d->max_step) || !isfinite(d->output_rate))
+        return WISE_E_NONFINITE;
+    if (!(d->t_end > s->time) || !(d->dt > 0.0) || !(d->rtol > 0.0) || !(d->atol > 0.0) || !(d->max_step > 0.0) ||
+        d->output_rate < 0.0 || d->nevents > MAX_EVENTS ||
+        (d->integrator != WISE_INTEGRATOR_RK4 && d->integrator != WISE_INTEGRATOR_RK45))
+        return WISE_E_RANGE;
+    if (d->nevents && !d->events) return WISE_E_NULL;
+    for (i = 0; i < d->nevents; i++) {
+        const wise_event *e = &d->events[i];
+        if ((e->kind != WISE_EVENT_HEIGHT && e->kind != WISE_EVENT_USER) || e->direction < -1 || e->direction > 1 ||
+            !isfinite(e->value) || (e->kind == WISE_EVENT_USER && !e->fn))
+            return WISE_E_RANGE;
+    }
+    if (d->law && (!wisei_size_ok(d->law->size, sizeof *d->law, sizeof *d->law) || !d->law->update ||
+                   !(d->law->rate > 0.0) || !isfinite(d->law->rate)))
+        return WISE_E_RANGE;
+    if (d->sink && (!wisei_size_ok(d->sink->size, sizeof *d->sink, sizeof *d->sink) || !d->sink->write))
+        return WISE_E_RANGE;
+    if (d->schedule && wise_schedule_check(d->schedule, c, NULL, NULL) != WISE_OK) return WISE_E_RANGE;
+    return WISE_OK;
+}
+
+/* The controls held from t until t_next: the schedule at the middle of that interval (so that
+ * the held staircase integrates a ramp exactly; a step lands on its breakpoint), then the
+ * control law, which sees the condition at t. */
+static wise_status sample_controls(run *r, double t, double t_next, const double *y)
+{
+    wise_controls sched = r->base;
+    wise_status st;
+    if (r->def->schedule) wise_schedule_eval(r->def->schedule, 0.5 * (t + t_next), &r->base, &sched);
+    r->u = sched;
+    if (r->def->law) {
+        wisei_eval_out ev;
+        wise_controls out;
+        if ((st = wisei_eval(r->craft, t, y, &sched, NULL, &ev)) != WISE_OK) return st;
+        r->res->evaluations++;
+        st = r->def->law->update(r->def->law->ctx, &ev.cond, r->period, &sched, &out);
+        if (st != WISE_OK) return st;
+        if (!wisei_controls_valid(&out) || !wisei_all_finite(&out.elevator, 4)) return WISE_E_RANGE;
+        r->u = out;
+    }
+    return WISE_OK;
+}
+
+static wise_status event_value(const run *r, size_t i, double t, const double *y, double *g)
+{
+    const wise_event *e = &r->def->events[i];
+    wisei_eval_out ev;
+    wise_status st = wisei_condition(r->craft, t, y, &r->u, &ev.cond);
+    if (st != WISE_OK) return st;
+    if (e->kind == WISE_EVENT_HEIGHT) {
+        *g = ev.cond.height - e->value;
+        return WISE_OK;
+    }
+    st = e->fn(e->ctx, &ev.cond, g);
+    if (st == WISE_OK && !isfinite(*g)) st = WISE_E_NONFINITE;
+    return st;
+}
+
+static int crosses(int dir, double a, double b)
+{
+    if (dir >= 0 && a < 0.0 && b >= 0.0) return 1;
+    if (dir <= 0 && a > 0.0 && b <= 0.0) return 1;
+    return 0;
+}
+
+/* The crossing time of event i inside the step, by the Illinois variant of regula falsi on the
+ * dense output, to 1e-9 s. */
+static wise_status locate(const run *r, size_t i, const wisei_dense *d, double ga, double gb, double *tc)
+{
+    double a = d->t0, b = d->t0 + d->h, y[NY], fa = ga, fb = gb;
+    int side = 0, k;
+    wise_status st;
+    for (k = 0; k < 200 && b - a > 1e-9; k++) {
+        double t = b - fb * (b - a) / (fb - fa), ft;
+        if (!(t > a && t < b)) t = 0.5 * (a + b);
+        wisei_dense_eval(d, t, y);
+        if ((st = event_value(r, i, t, y, &ft)) != WISE_OK) return st;
+        if ((ft < 0.0) == (fb < 0.0)) {
+            b = t; fb = ft;
+            if (side == -1) fa *= 0.5;
+            side = -1;
+        } else {
+            a = t; fa = ft;
+            if (side == 1) fb *= 0.5;
+            side = 1;
+        }
+    }
+    *tc = fabs(fa) < fabs(fb) ? a : b;
+    return WISE_OK;
+}
+
+static wise_status record(run *r, double t, const double *y)
+{
+    wisei_eval_out ev;
+    wise_record rec;
+    wise_status st;
+    if ((st = wisei_eval(r->craft, t, y, &r->u, NULL, &ev)) != WISE_OK) return st;
+    memset(&rec, 0, sizeof rec);
+    rec.size = sizeof rec;
+    wisei_record_fill(r->craft, &ev, &rec);
+    if ((st = r->def->sink->write(r->def->sink->ctx, &rec)) != WISE_OK) return st;
+    r->res->records++;
+    return WISE_OK;
+}
+
+/* Records due inside (t0, t1] (by the dense output), and the events crossed there: a stopping
+ * event cuts the step short at its crossing. */
+static wise_status after_step(run *r, const wisei_dense *d, double *t1, double *y1, int *stop)
+{
+    double tstop = *t1, g[MAX_EVENTS], ys[NY];
+    size_t i, first = (size_t)-1;
+    wise_status st;
+    for (i = 0; i < r->def->nevents; i++) {
+        if ((st = event_value(r, i, *t1, y1, &g[i])) != WISE_OK) return st;
+        if (crosses(r->def->events[i].direction, r->g_prev[i], g[i])) {
+            double tc;
+            if ((st = locate(r, i, d, r->g_prev[i], g[i], &tc)) != WISE_OK) return st;
+            if (r->res->nhits < WISE_MAX_EVENT_HITS) {
+                wise_event_hit *h = &r->res->hits[r->res->nhits];
+                h->index = (int)i;
+                h->time = tc;
+                wisei_dense_eval(d, tc, h->y);
+            }
+            r->res->nhits++;
+            if (r->def->events[i].stop && tc < tstop) {
+                tstop = tc;
+                first = i;
+            }
+        }
+    }
+    if (first != (size_t)-1) {
+        *stop = 1;
+        wisei_dense_eval(d, tstop, ys);
+        memcpy(y1, ys, sizeof ys);
+        *t1 = tstop;
+        for (i = 0; i < r->def->nevents; i++) event_value(r, i, *t1, y1, &g[i]);
+    }
+    memcpy(r->g_prev, g, r->def->nevents * sizeof(double));
+    if (r->def->sink && r->def->output_rate > 0.0) {
+        while (r->next_output <= *t1 + 1e-12) {
+            double yo[NY], to = fmin(r->next_output, *t1);
+            wisei_dense_eval(d, to, yo);
+            if ((st = record(r, to, yo)) != WISE_OK) return st;
+            r->next_output += 1.0 / r->def->output_rate;
+        }
+    }
+    return WISE_OK;
+}
+
+wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_def *def, wise_run_result *result)
+{
+    run r;
+    double t, y[NY], k1[NY], ynew[NY], knew[NY], h, next_sample, t0;
+    int stop = 0;
+    size_t i;
+    long sample_index = 0;
+    wisei_dense dense;
+    wise_status st;
+    if (!craft || !state || !def || !result) return WISE_E_NULL;
+    if (!wisei_size_ok(result->size, sizeof *result, sizeof *result)) return WISE_E_SIZE;
+    if ((st = check_def(craft, state, def)) != WISE_OK) return st;
+    memset(&r, 0, sizeof r);
+    r.craft = craft;
+    r.def = def;
+    r.res = result;
+    *result = wise_run_result_default();
+    r.base = state->controls;
+    r.period = 1.0 / (def->law ? def->law->rate : 100.0);
+    t0 = t = state->time;
+    memcpy(y, state->y, sizeof y);
+    if (def->law && def->law->reset) def->law->reset(def->law->ctx);
+    next_sample = t0 + r.period;
+    if ((st = sample_controls(&r, t, hold_end(&r, t, next_sample), y)) != WISE_OK) goto done;
+    for (i = 0; i < def->nevents; i++)
+        if ((st = event_value(&r, i, t, y, &r.g_prev[i])) != WISE_OK) goto done;
+    r.next_output = t;
+    if (def->sink && def->output_rate > 0.0) {
+        if ((st = record(&r, t, y)) != WISE_OK) goto done;
+        r.next_output = t + 1.0 / def->output_rate;
+    }
+    if ((st = wisei_eval(craft, t, y, &r.u, k1, NULL)) != WISE_OK) goto done;
+    result->evaluations++;
+    h = def->integrator == WISE_INTEGRATOR_RK4 ? def->dt : fmin(def->dt, def->max_step);
+    while (t < def->t_end && !stop) {
+        double limit = fmin(def->t_end, fmin(next_sample, wisei_schedule_next_break(def->schedule, t)));
+        double step = fmin(h, limit - t), err = 0.0;
+        int landed = step >= limit - t - 1e-12;
+        if (landed) step = limit - t;
+        if (def->integrator == WISE_INTEGRATOR_RK4) {
+            st = wisei_rk4_step(craft, t, y, k1, &r.u, step, ynew, knew, &dense);
+            result->evaluations += 4;
+        } else {
+            st = wisei_dopri_step(craft, t, y, k1, &r.u, step, def->rtol, def->atol, ynew, knew, &err, &dense);
+            result->evaluations += 6;
+            if (st == WISE_OK && !wisei_all_finite(ynew, NY)) st = WISE_E_DIVERGED;
+            if (st == WISE_E_DIVERGED || (st == WISE_OK && err > 1.0)) {
+                /* rejected: shrink (a non-finite trial counts as a large error) */
+                h = step * (st == WISE_OK ? fmax(0.2, 0.9 * pow(err, -0.2)) : 0.2);
+                result->rejected++;
+                if (h < 1e-12) { st = WISE_E_NOCONVERGE; goto done; }
+                st = WISE_OK;
+                continue;
+            }
+            if (st == WISE_OK && !landed) h = step * fmin(5.0, fmax(0.2, 0.9 * pow(fmax(err, 1e-10), -0.2)));
+            else if (st == WISE_OK) h = fmax(h, step); /* a landing step says nothing of the right size */
+            h = fmin(h, def->max_step);
+        }
+        if (st != WISE_OK) goto done;
+        t = landed ? limit : t + step;
+        if ((st = after_step(&r, &dense, &t, ynew, &stop)) != WISE_OK) goto done;
+        memcpy(y, ynew, sizeof y);
+        memcpy(k1, knew, sizeof k1);
+        result->steps++;
+        if (stop || t >= def->t_end) {
+            /* done: no sample at the very end */
+        } else if (t >= next_sample - 1e-12) {
+            /* a new control sample: counted from the start, so that the samples do not drift */
+            sample_index++;
+            next_sample = t0 + (sample_index + 1) * r.period;
+            if ((st = sample_controls(&r, t, hold_end(&r, t, next_sample), y)) != WISE_OK) goto done;
+            if ((st = wisei_eval(craft, t, y, &r.u, k1, NULL)) != WISE_OK) goto done;
+            result->evaluations++;
+        } else if (landed && def->schedule) {
+            if ((st = sample_controls(&r, t, hold_end(&r, t, next_sample), y)) != WISE_OK) goto done;
+            if ((st = wisei_eval(craft, t, y, &r.u, k1, NULL)) != WISE_OK) goto done;
+            result->evaluations++;
+        }
+    }
+    result->stopped = stop;
+done:
+    memcpy(state->y, y, sizeof y);
+    state->time = t;
+    state->controls = result->steps > 0 ? r.u : r.base;
+    result->t_end = t;
+    return st;
+}
