@@ -39,7 +39,11 @@ DATAGEN := $(BUILD)/tools/datagen
 DATAGEN_SRC := tools/datagen.c src/io/csv.c src/io/table.c src/io/table_csv.c src/io/units.c \
                src/io/errinfo.c src/core/status.c
 GEN_C := $(BUILD)/gen/wise8_data.c
-LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/wise8_data.o
+# The shipped scenarios, compiled in as text.
+SCENARIOS := $(sort $(wildcard data/scenarios/*.scn))
+EMBED := $(BUILD)/tools/embed
+GEN_SCN := $(BUILD)/gen/scenarios.c
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/wise8_data.o $(BUILD)/obj/gen/scenarios.o
 STATIC := $(BUILD)/libwise.a
 SONAME := libwise.so.$(MAJOR)
 SHARED := $(BUILD)/libwise.so.$(VERSION)
@@ -81,6 +85,16 @@ $(GEN_C): $(DATAGEN) $(DATA_CSV)
 	@mkdir -p $(@D)
 	@$(if $(V),:,echo "  GEN     $@ (from data/wise8/*.csv)")
 	$(Q)$(DATAGEN) $@ $(DATA_CSV)
+
+$(EMBED): tools/embed.c
+	@mkdir -p $(@D)
+	@$(if $(V),:,echo "  HOSTCC  $@")
+	$(Q)$(HOSTCC) $(BASE_CFLAGS) -O1 $< -o $@
+
+$(GEN_SCN): $(EMBED) $(SCENARIOS)
+	@mkdir -p $(@D)
+	@$(if $(V),:,echo "  GEN     $@ (from data/scenarios/*.scn)")
+	$(Q)$(EMBED) $@ wisei_builtin_scenarios $(SCENARIOS)
 
 $(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c
 	@mkdir -p $(@D)
@@ -195,8 +209,9 @@ hull-report: $(BUILD)/tools/hullreport
 hydro-tables: $(BUILD)/tools/hydrotables
 	$(BUILD)/tools/hydrotables data/wise8
 
-run: $(EXAMPLES)
-	./$(BUILD)/examples/link_and_step
+# The main job: the thesis' take-off, its summary and its time history.
+run: $(CLI)
+	./$(CLI) run takeoff --out $(BUILD)/takeoff.csv --force
 
 # --- install ---------------------------------------------------------------------------------
 install: install-lib install-headers install-pc install-bin

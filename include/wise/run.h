@@ -131,15 +131,16 @@ WISE_API wise_status wise_pilot_create(const wise_pilot_def *def, const wise_con
 
 /* What an event watches. */
 typedef enum wise_event_kind {
-    WISE_EVENT_HEIGHT = 0, /* H - value */
-    WISE_EVENT_USER = 1    /* the callback's value */
+    WISE_EVENT_HEIGHT = 0,     /* H - value */
+    WISE_EVENT_USER = 1,       /* the callback's value */
+    WISE_EVENT_HYDRO_FORCE = 2 /* |hydro slot force| - value (N): touching the water, leaving it */
 } wise_event_kind;
 
 /* An event: fires where its function crosses zero in the given direction (+1 rising, -1
  * falling, 0 either). Frozen. */
 typedef struct wise_event {
     int kind;          /* a wise_event_kind */
-    double value;      /* WISE_EVENT_HEIGHT: the height, m */
+    double value;      /* WISE_EVENT_HEIGHT: the height, m; WISE_EVENT_HYDRO_FORCE: the force, N */
     int direction;     /* +1, -1, 0 */
     int stop;          /* nonzero: the run ends at the event */
     void *ctx;         /* WISE_EVENT_USER */

@@ -27,5 +27,6 @@
 #include "linear.h"
 #include "trim.h"
 #include "run.h"
+#include "scenario.h"
 
 #endif /* WISE_WISE_H */

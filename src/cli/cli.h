@@ -6,6 +6,7 @@
 #include "args.h"
 
 int cmd_trim(int argc, char **argv, int modes);
+int cmd_run(int argc, char **argv);
 
 /* The craft options every command shares (--thrust, --hydro, --sea-level): the table entries
  * and their reading into WiSE-8 options. */

@@ -9,6 +9,8 @@ static const char help[] =
     "Six-degree-of-freedom simulation of the WiSE-8 wing-in-surface-effect craft.\n"
     "\n"
     "commands:\n"
+    "  run CASE|FILE   fly a scenario (takeoff, cruise, turn, turn-open-loop, landing, or a\n"
+    "                  scenario file), write its time history and print a summary\n"
     "  trim            trim steady level flight, a coordinated turn, or rest on the water\n"
     "  modes           trim, then the craft's linear modes about that condition\n"
     "  version         the library's version\n"
@@ -29,6 +31,7 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "trim") == 0) return cmd_trim(argc, argv, 0);
     if (strcmp(cmd, "modes") == 0) return cmd_trim(argc, argv, 1);
+    if (strcmp(cmd, "run") == 0) return cmd_run(argc, argv);
     fprintf(stderr, "wise: unknown command '%s' (see 'wise --help')\n", cmd);
     return 2;
 }

@@ -80,14 +80,23 @@ static void waterplane_damping(const wise_hydro_def *d, const wise_condition *c,
     w->moment = v3_add(w->moment, m3_mul(&c->dcm, v3(mx, my, 0)));
 }
 
-/* eq. B-9 on the whole wetted area, along body x through the centre of buoyancy */
+/* eq. B-9 along body x through the centre of buoyancy. The area is the larger of the mesh's
+ * wetted area and eq. B-9's own bottom area, lambda b^2 / cos(beta) summed over the planing
+ * surfaces: Savitsky's lambda counts the spray-root pile-up that wets the bottom beyond the
+ * static waterline at speed. */
 static void friction(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g, wise_wrench *w)
 {
     wise_vec3 vb = v3_add(c->vel_body, v3_cross(c->rates_body, g->cb));
-    double ratio, u, re, cf;
+    double ratio, u, re, cf, area = 0.0;
     const wisei_planing_state *fore = &g->planing[0];
     double trim = 0.0;
+    int i;
     if (!(g->wet_area > 0.0) || !(g->wet_length > 0.0)) return;
+    for (i = 0; i < 2; i++) {
+        const wisei_planing_state *p = &g->planing[i];
+        if (p->present) area += p->lambda * p->beam * p->beam / cos(p->deadrise);
+    }
+    area = fmax(area, g->wet_area);
     if (fore->present) {
         wise_vec3 tn = m3_tmul(&c->dcm, fore->tangent);
         trim = asin(fmax(-1.0, fmin(1.0, -tn.z)));
@@ -97,7 +106,7 @@ static void friction(const wise_hydro_def *d, const wise_condition *c, const wis
     re = fabs(u) * g->wet_length / d->viscosity;
     if (!(re > 0.0)) return;
     cf = wisei_schoenherr(re) + d->roughness_cf;
-    add_at(w, g->cb, v3(-0.5 * d->water_density * cf * g->wet_area * fabs(u) * u, 0, 0));
+    add_at(w, g->cb, v3(-0.5 * d->water_density * cf * area * fabs(u) * u, 0, 0));
 }
 
 /* Cross-flow drag on the immersed lateral area (volume * length / waterplane area), in strips

@@ -61,7 +61,8 @@ static wise_status check_def(const wise_craft *c, const wise_state *s, const wis
     if (d->nevents && !d->events) return WISE_E_NULL;
     for (i = 0; i < d->nevents; i++) {
         const wise_event *e = &d->events[i];
-        if ((e->kind != WISE_EVENT_HEIGHT && e->kind != WISE_EVENT_USER) || e->direction < -1 || e->direction > 1 ||
+        if ((e->kind != WISE_EVENT_HEIGHT && e->kind != WISE_EVENT_USER && e->kind != WISE_EVENT_HYDRO_FORCE) ||
+            e->direction < -1 || e->direction > 1 ||
             !isfinite(e->value) || (e->kind == WISE_EVENT_USER && !e->fn))
             return WISE_E_RANGE;
     }
@@ -100,7 +101,13 @@ static wise_status event_value(const run *r, size_t i, double t, const double *y
 {
     const wise_event *e = &r->def->events[i];
     wisei_eval_out ev;
-    wise_status st = wisei_condition(r->craft, t, y, &r->u, &ev.cond);
+    wise_status st;
+    if (e->kind == WISE_EVENT_HYDRO_FORCE) {
+        if ((st = wisei_eval(r->craft, t, y, &r->u, NULL, &ev)) != WISE_OK) return st;
+        *g = v3_norm(ev.forces.slot[WISE_SLOT_HYDRO].force) - e->value;
+        return WISE_OK;
+    }
+    st = wisei_condition(r->craft, t, y, &r->u, &ev.cond);
     if (st != WISE_OK) return st;
     if (e->kind == WISE_EVENT_HEIGHT) {
         *g = ev.cond.height - e->value;

@@ -1,0 +1,92 @@
+/* libwise: scenario files, the thesis' four flights, and their summaries.
+ *
+ * A scenario is a small INI-style text file (the README documents every key):
+ *   [run]      end (s), integrator (rk4|rk45), dt (s), rtol, atol, output_rate (Hz)
+ *   [craft]    mass (kg), thrust (esdu|vp), hydro (hull|tables|none), rates, air (isa|sea-level),
+ *              planing (yes|no: no is the thesis' on-water model, hydrostatics and friction)
+ *   [initial]  kind = rest | trim | explicit; speed (m/s), height (H, m), turn_rate (deg/s) or
+ *              bank (deg) for a trimmed turn; alpha, theta, phi, psi (deg), rates p q r (deg/s),
+ *              elevator aileron rudder (deg) and power for an explicit start
+ *   [schedule] CHANNEL = step|linear T:V T:V ...  (elevator, aileron, rudder in deg; power 0..1)
+ *   [pilot]    HOLD = TARGET [from T0] [to T1]    (bank, sideslip, heading deg; height m;
+ *              airspeed m/s)
+ *   [events]   NAME = height VALUE|water FORCE up|down|either [stop]  (water: the hydro force,
+ *              N: 'water 100 up' is the first touch of the water)
+ *   [report]   at = T ...; drift = yes; turn = yes [from T]; tip = X Y Z (a wing tip in body
+ *              axes, m); rest = yes
+ * Angles are in degrees in the file; the library converts them. The reader refuses a malformed
+ * file with its name, the line and the reason, and never reads past its stated limits: 64 KiB,
+ * 1000 lines of at most 512 bytes, 64 breakpoints a channel, 8 events, 8 report times. */
+#ifndef WISE_SCENARIO_H
+#define WISE_SCENARIO_H
+
+#include <stddef.h>
+#include "base.h"
+#include "run.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct wise_scenario wise_scenario;
+
+/* Reads a scenario file. Errors: WISE_E_NULL, WISE_E_IO, WISE_E_LIMIT, WISE_E_PARSE, WISE_E_NOMEM;
+ * err (may be NULL) says where and why. */
+WISE_API wise_status wise_scenario_load(const char *path, wise_scenario **out, wise_error_info *err);
+
+/* Parses scenario text; source names it in messages. Errors as wise_scenario_load. */
+WISE_API wise_status wise_scenario_parse(const char *text, size_t length, const char *source,
+                                         wise_scenario **out, wise_error_info *err);
+
+/* One of the shipped thesis scenarios, compiled in from data/scenarios/: "takeoff", "cruise",
+ * "turn", "turn-open-loop", "landing", "landing-planing". Errors: WISE_E_NULL, WISE_E_ARGUMENT (no such name),
+ * WISE_E_NOMEM. */
+WISE_API wise_status wise_scenario_builtin(const char *name, wise_scenario **out);
+
+/* The names of the shipped scenarios, NULL after the last: wise_scenario_builtin_name(0), ... */
+WISE_API const char *wise_scenario_builtin_name(size_t index);
+
+/* Destroys a scenario. NULL is a no-op. */
+WISE_API void wise_scenario_destroy(wise_scenario *scenario);
+
+/* The scenario's name and one-line title (static until the scenario is destroyed). */
+WISE_API const char *wise_scenario_name(const wise_scenario *scenario);
+WISE_API const char *wise_scenario_title(const wise_scenario *scenario);
+
+#define WISE_SUMMARY_MAX 40
+
+/* One summary figure: "label: value unit". Frozen. */
+typedef struct wise_summary_line {
+    char label[64];
+    double value;
+    char unit[16];
+} wise_summary_line;
+
+/* What a scenario run reports. Append-only; size from wise_summary_default(). */
+typedef struct wise_summary {
+    size_t size;       /* sizeof(wise_summary) */
+    wise_status run_status; /* how the run itself ended (WISE_OK, or the step's error) */
+    double t_end;      /* s */
+    size_t count;      /* lines used */
+    wise_summary_line line[WISE_SUMMARY_MAX];
+} wise_summary;
+
+/* A cleared summary with size set. */
+WISE_API wise_summary wise_summary_default(void);
+
+/* The value of the line whose label is label; WISE_E_ARGUMENT if there is none. */
+WISE_API wise_status wise_summary_get(const wise_summary *summary, const char *label, double *out);
+
+/* Builds the scenario's craft and initial state, flies it, and fills the summary; the time
+ * history goes to csv (NULL: none) at the scenario's output rate, refusing to replace an
+ * existing file unless overwrite is nonzero; sink (may be NULL) receives it too. A run that
+ * fails in flight (the craft diverges) still returns WISE_OK here with summary->run_status set
+ * and the summary up to that point. Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_EXISTS, WISE_E_IO,
+ * the trim's errors (a trimmed start that cannot be trimmed), WISE_E_NOMEM. */
+WISE_API wise_status wise_scenario_run(const wise_scenario *scenario, const char *csv, int overwrite,
+                                       const wise_sink *sink, wise_summary *summary);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* WISE_SCENARIO_H */

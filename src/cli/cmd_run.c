@@ -1,0 +1,98 @@
+/* wise run: fly a shipped scenario or a scenario file, write its time history, print a summary. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+static const char run_help[] =
+    "usage: wise run CASE|FILE [--out FILE.csv] [--force]\n"
+    "\n"
+    "Flies a scenario and prints its summary as 'label: value unit' lines. CASE is one of the\n"
+    "thesis' flights shipped with the library:\n"
+    "  takeoff          from rest at full power, elevator -12 deg at 25 s (Table 4.1)\n"
+    "  cruise           trimmed at 40 m/s, H = 1.7 m, controls held (Table 4.2)\n"
+    "  turn             600 m turn at 40 m/s, H = 2 m, bank, sideslip, height, speed held (4.3)\n"
+    "  turn-open-loop   the thesis' open-loop turn controls, nobody holding the bank (Fig. 4.32)\n"
+    "  landing          from H = 2 m at 30 m/s, power at idle, to rest on the water (4.4)\n"
+    "or FILE is a scenario file of your own (its format: the README, 'Scenario files').\n"
+    "\n"
+    "  --out FILE.csv   write the time history there (every signal, one column each, units in\n"
+    "                   the header); an existing file is kept unless --force is given\n"
+    "  --force          replace FILE.csv if it exists\n";
+
+static void print_line(const wise_summary_line *l)
+{
+    if (isnan(l->value)) printf("%s: not reached\n", l->label);
+    else if (fabs(l->value) >= 100) printf("%s: %.1f %s\n", l->label, l->value, l->unit);
+    else if (fabs(l->value) >= 1) printf("%s: %.2f %s\n", l->label, l->value, l->unit);
+    else printf("%s: %.3g %s\n", l->label, l->value, l->unit);
+}
+
+static int is_builtin(const char *name)
+{
+    size_t i;
+    const char *b;
+    for (i = 0; (b = wise_scenario_builtin_name(i)) != NULL; i++)
+        if (strcmp(b, name) == 0) return 1;
+    return 0;
+}
+
+int cmd_run(int argc, char **argv)
+{
+    cli_option o[] = {{"out", 1, NULL}, {"force", 0, NULL}, {"help", 0, NULL}};
+    const int n = (int)(sizeof o / sizeof o[0]);
+    const char *pos[1], *out;
+    int npos;
+    size_t i;
+    wise_scenario *sc = NULL;
+    wise_summary sum = wise_summary_default();
+    wise_error_info err = wise_error_info_default();
+    wise_status st;
+    if (!cli_parse(argc, argv, 2, o, n, pos, 1, &npos, "run")) return 2;
+    if (cli_get(o, n, "help")) {
+        fputs(run_help, stdout);
+        return 0;
+    }
+    if (npos != 1) {
+        fprintf(stderr, "wise run: which flight? (see 'wise run --help')\n");
+        return 2;
+    }
+    out = cli_get(o, n, "out");
+    if (is_builtin(pos[0])) {
+        st = wise_scenario_builtin(pos[0], &sc);
+    } else {
+        st = wise_scenario_load(pos[0], &sc, &err);
+        if (st == WISE_E_IO && !strchr(pos[0], '/') && !strchr(pos[0], '.')) {
+            fprintf(stderr, "wise run: '%s' is neither a shipped case (takeoff, cruise, turn, turn-open-loop, landing) nor a file\n",
+                    pos[0]);
+            return 2;
+        }
+    }
+    if (st != WISE_OK) {
+        if (err.message[0] && err.line > 0) fprintf(stderr, "wise run: %s:%ld: %s\n", err.source, err.line, err.message);
+        else if (err.message[0]) fprintf(stderr, "wise run: %s: %s\n", err.source, err.message);
+        else fprintf(stderr, "wise run: %s: %s\n", pos[0], wise_status_str(st));
+        return 2;
+    }
+    st = wise_scenario_run(sc, out, cli_get(o, n, "force") != NULL, NULL, &sum);
+    if (st == WISE_E_EXISTS) {
+        fprintf(stderr, "wise run: %s exists; not replacing it (add --force to)\n", out);
+        wise_scenario_destroy(sc);
+        return 2;
+    }
+    if (st != WISE_OK) {
+        fprintf(stderr, "wise run: %s: %s\n", wise_scenario_name(sc), wise_status_str(st));
+        wise_scenario_destroy(sc);
+        return 1;
+    }
+    printf("%s: %s\n", wise_scenario_name(sc), wise_scenario_title(sc));
+    for (i = 0; i < sum.count; i++) print_line(&sum.line[i]);
+    if (out) printf("time history: %s\n", out);
+    if (sum.run_status != WISE_OK) {
+        fprintf(stderr, "wise run: the flight stopped at %.3f s: %s\n", sum.t_end, wise_status_str(sum.run_status));
+        wise_scenario_destroy(sc);
+        return 1;
+    }
+    wise_scenario_destroy(sc);
+    return 0;
+}

@@ -1,0 +1,45 @@
+/* The parsed scenario (internal), shared by the reader and the runner. */
+#ifndef WISE_IO_SCENARIO_H
+#define WISE_IO_SCENARIO_H
+
+#include "wise/wise.h"
+
+#define SC_POINTS 64
+#define SC_EVENTS 8
+#define SC_TIMES 8
+
+enum { SC_INIT_REST = 0, SC_INIT_TRIM = 1, SC_INIT_EXPLICIT = 2 };
+enum { SC_HOLD_BANK, SC_HOLD_SIDESLIP, SC_HOLD_HEIGHT, SC_HOLD_AIRSPEED, SC_HOLD_HEADING, SC_HOLDS };
+
+struct wise_scenario {
+    char name[64], title[160];
+    /* [run] */
+    double t_end, dt, rtol, atol, output_rate;
+    int integrator;
+    /* [craft] */
+    double mass;
+    int thrust, hydro, rates, sea_level;
+    int no_planing; /* the thesis' on-water model: hydrostatics and friction only */
+    /* [initial] (SI after reading) */
+    int init;
+    double speed, height, turn_rate, bank, alpha, theta, phi, psi;
+    wise_vec3 rates_body;
+    wise_controls controls;
+    int turn; /* a trimmed turn */
+    /* [schedule] */
+    struct sc_channel { size_t n; int interp; double t[SC_POINTS], v[SC_POINTS]; } ch[WISE_CHANNEL_COUNT];
+    /* [pilot] */
+    wise_hold hold[SC_HOLDS];
+    /* [events] */
+    size_t nevents;
+    char event_name[SC_EVENTS][40];
+    wise_event events[SC_EVENTS];
+    /* [report] */
+    size_t nat;
+    double at[SC_TIMES];
+    int drift, turn_report, rest, has_tip;
+    double turn_from;
+    wise_vec3 tip;
+};
+
+#endif

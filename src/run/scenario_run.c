@@ -1,0 +1,312 @@
+/* Flying a scenario: its craft and start, its schedule, pilot and events, and the summary
+ * figures computed on the fly from the recorded samples. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "io/scenario.h"
+#include "core/internal.h"
+#include "core/rotation.h"
+#include "core/vec.h"
+
+typedef struct embedded_file { const char *name, *text; } embedded_file;
+extern const embedded_file wisei_builtin_scenarios[];
+
+wise_status wise_scenario_builtin(const char *name, wise_scenario **out)
+{
+    size_t i;
+    if (!name || !out) return WISE_E_NULL;
+    *out = NULL;
+    for (i = 0; wisei_builtin_scenarios[i].name; i++)
+        if (strcmp(wisei_builtin_scenarios[i].name, name) == 0)
+            return wise_scenario_parse(wisei_builtin_scenarios[i].text, strlen(wisei_builtin_scenarios[i].text),
+                                       name, out, NULL);
+    return WISE_E_ARGUMENT;
+}
+
+const char *wise_scenario_builtin_name(size_t index)
+{
+    size_t i;
+    for (i = 0; wisei_builtin_scenarios[i].name; i++)
+        if (i == index) return wisei_builtin_scenarios[i].name;
+    return NULL;
+}
+
+wise_summary wise_summary_default(void)
+{
+    wise_summary s;
+    memset(&s, 0, sizeof s);
+    s.size = sizeof s;
+    return s;
+}
+
+wise_status wise_summary_get(const wise_summary *s, const char *label, double *out)
+{
+    size_t i;
+    if (!s || !label || !out) return WISE_E_NULL;
+    for (i = 0; i < s->count && i < WISE_SUMMARY_MAX; i++)
+        if (strcmp(s->line[i].label, label) == 0) {
+            *out = s->line[i].value;
+            return WISE_OK;
+        }
+    return WISE_E_ARGUMENT;
+}
+
+static void add(wise_summary *s, const char *label, double value, const char *unit)
+{
+    wise_summary_line *l;
+    if (s->count >= WISE_SUMMARY_MAX) return;
+    l = &s->line[s->count++];
+    snprintf(l->label, sizeof l->label, "%s", label);
+    l->value = value;
+    snprintf(l->unit, sizeof l->unit, "%s", unit);
+}
+
+/* The running figures: fed every record. */
+typedef struct tracker {
+    const wise_scenario *sc;
+    const wise_sink *next[2];
+    double t_prev, at_dist[8];
+    wise_record at_rec[8];
+    int have_first;
+    double v0, h0, dv, dh;
+    double hmin, hmax, bmin, bmax, tip_min;
+    double fit[10]; /* sums for the circle fit */
+    double psi_prev, turned; /* heading change, unwrapped */
+    wise_record last;
+} tracker;
+
+static wise_status track(void *ctx, const wise_record *r)
+{
+    tracker *k = (tracker *)ctx;
+    const wise_scenario *sc = k->sc;
+    size_t i;
+    wise_status st;
+    for (i = 0; i < 2; i++)
+        if (k->next[i] && (st = k->next[i]->write(k->next[i]->ctx, r)) != WISE_OK) return st;
+    if (!k->have_first) {
+        k->have_first = 1;
+        k->v0 = r->airspeed;
+        k->h0 = r->height;
+        k->hmin = k->bmin = k->tip_min = INFINITY;
+        k->hmax = k->bmax = -INFINITY;
+        for (i = 0; i < 8; i++) k->at_dist[i] = INFINITY;
+        k->psi_prev = r->euler.psi;
+    }
+    k->turned += remainder(r->euler.psi - k->psi_prev, 2.0 * WISEI_PI);
+    k->psi_prev = r->euler.psi;
+    k->dv = fmax(k->dv, fabs(r->airspeed - k->v0));
+    k->dh = fmax(k->dh, fabs(r->height - k->h0));
+    for (i = 0; i < sc->nat; i++)
+        if (fabs(r->time - sc->at[i]) < k->at_dist[i]) {
+            k->at_dist[i] = fabs(r->time - sc->at[i]);
+            k->at_rec[i] = *r;
+        }
+    if (sc->turn_report && r->time >= sc->turn_from) {
+        double x = r->pos_ned.x, y = r->pos_ned.y, z = x * x + y * y;
+        double *f = k->fit;
+        f[0] += 1; f[1] += x; f[2] += y; f[3] += x * x; f[4] += y * y; f[5] += x * y;
+        f[6] += z; f[7] += x * z; f[8] += y * z;
+        k->hmin = fmin(k->hmin, r->height);
+        k->hmax = fmax(k->hmax, r->height);
+        k->bmin = fmin(k->bmin, r->euler.phi);
+        k->bmax = fmax(k->bmax, r->euler.phi);
+    }
+    if (sc->has_tip) {
+        wise_mat3 C;
+        int side;
+        wisei_dcm_from_euler(&r->euler, &C);
+        for (side = -1; side <= 1; side += 2) {
+            wise_vec3 tip = v3(sc->tip.x, side * fabs(sc->tip.y), sc->tip.z);
+            double z = r->pos_ned.z + m3_tmul(&C, tip).z;
+            k->tip_min = fmin(k->tip_min, -z);
+        }
+    }
+    k->last = *r;
+    return WISE_OK;
+}
+
+/* Kasa's algebraic circle fit: x^2 + y^2 + D x + E y + F = 0 in the least-squares sense. */
+static double circle_radius(const double *f)
+{
+    double A[9] = {f[3], f[5], f[1], f[5], f[4], f[2], f[1], f[2], f[0]}, b[3] = {-f[7], -f[8], -f[6]};
+    double det, x[3];
+    int i;
+    det = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) + A[2] * (A[3] * A[7] - A[4] * A[6]);
+    if (!(fabs(det) > 0)) return NAN;
+    for (i = 0; i < 3; i++) {
+        double M[9];
+        int j;
+        memcpy(M, A, sizeof M);
+        for (j = 0; j < 3; j++) M[j * 3 + i] = b[j];
+        x[i] = (M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) +
+                M[2] * (M[3] * M[7] - M[4] * M[6])) / det;
+    }
+    return sqrt(fmax(0.0, 0.25 * (x[0] * x[0] + x[1] * x[1]) - x[2]));
+}
+
+static wise_status build(const wise_scenario *sc, wise_craft **craft, wise_state **state)
+{
+    wise_wise8_options o = wise_wise8_options_default();
+    wise_craft_def d = wise_craft_def_default();
+    wise_trim_request q = wise_trim_request_default();
+    wise_trim_result res = wise_trim_result_default();
+    wise_status st;
+    o.thrust = sc->thrust;
+    o.hydro = sc->hydro;
+    o.rates = sc->rates;
+    o.sea_level_air = sc->sea_level;
+    if ((st = wise_wise8_create(&o, craft)) != WISE_OK) return st;
+    if (sc->no_planing && sc->hydro != WISE_WISE8_HYDRO_NONE) {
+        wise_hydro_def hd = wise_hydro_def_default();
+        wise_model m;
+        wise_wise8_hydro_def(&hd);
+        hd.planing = 0;
+        if ((st = wise_wise8_hydro(sc->hydro, &hd, &m)) != WISE_OK) return st;
+        if ((st = wise_craft_set_model(*craft, WISE_SLOT_HYDRO, &m)) != WISE_OK) {
+            wise_model_release(&m);
+            return st;
+        }
+    }
+    wise_craft_get_def(*craft, &d);
+    if ((st = wise_state_create(*craft, state)) != WISE_OK) return st;
+    q.mass = sc->mass;
+    if (sc->init == SC_INIT_REST) {
+        q.kind = WISE_TRIM_REST;
+        return wise_trim(*craft, &q, &res, *state);
+    }
+    if (sc->init == SC_INIT_TRIM) {
+        q.kind = sc->turn ? WISE_TRIM_TURN : WISE_TRIM_LEVEL;
+        q.airspeed = sc->speed;
+        q.height = sc->height;
+        q.turn_rate = sc->turn_rate;
+        q.bank = sc->bank;
+        return wise_trim(*craft, &q, &res, *state);
+    }
+    {
+        wise_euler e = {sc->phi, sc->theta, sc->psi};
+        wise_vec3 v = {sc->speed * cos(sc->alpha), 0.0, sc->speed * sin(sc->alpha)};
+        if ((st = wise_state_set_mass(*state, sc->mass)) != WISE_OK ||
+            (st = wise_state_set_pos_ned(*state, v3(0, 0, -(sc->height + d.float_height)))) != WISE_OK ||
+            (st = wise_state_set_euler(*state, e)) != WISE_OK || (st = wise_state_set_vel_body(*state, v)) != WISE_OK ||
+            (st = wise_state_set_rates_body(*state, sc->rates_body)) != WISE_OK ||
+            (st = wise_state_set_controls(*state, sc->controls)) != WISE_OK)
+            return st;
+    }
+    return WISE_OK;
+}
+
+static void summarise(const wise_scenario *sc, const tracker *k, const wise_run_result *r, wise_summary *s)
+{
+    char label[64];
+    size_t i, j;
+    add(s, "end time", r->t_end, "s");
+    for (i = 0; i < sc->nevents; i++) {
+        double t = NAN, x = NAN;
+        for (j = 0; j < r->nhits && j < WISE_MAX_EVENT_HITS; j++)
+            if (r->hits[j].index == (int)i) {
+                t = r->hits[j].time;
+                x = r->hits[j].y[0];
+                break;
+            }
+        if (sc->events[i].kind == WISE_EVENT_HEIGHT)
+            snprintf(label, sizeof label, "%s (H = %g m)", sc->event_name[i], sc->events[i].value);
+        else
+            snprintf(label, sizeof label, "%s (water force %g N)", sc->event_name[i], sc->events[i].value);
+        add(s, label, t, "s");
+        snprintf(label, sizeof label, "%s distance", sc->event_name[i]);
+        add(s, label, x, "m");
+    }
+    for (i = 0; i < sc->nat; i++) {
+        int seen = k->at_dist[i] < 0.5 / (sc->output_rate > 0 ? sc->output_rate : 50.0) + 1e-9;
+        snprintf(label, sizeof label, "V at %g s", sc->at[i]);
+        add(s, label, seen ? k->at_rec[i].airspeed : NAN, "m/s");
+        snprintf(label, sizeof label, "H at %g s", sc->at[i]);
+        add(s, label, seen ? k->at_rec[i].height : NAN, "m");
+        snprintf(label, sizeof label, "distance at %g s", sc->at[i]);
+        add(s, label, seen ? k->at_rec[i].pos_ned.x : NAN, "m");
+    }
+    if (sc->drift) {
+        add(s, "V drift (largest |V - V0|)", k->dv, "m/s");
+        add(s, "H drift (largest |H - H0|)", k->dh, "m");
+    }
+    if (sc->turn_report) {
+        add(s, "turn radius", k->fit[0] >= 3 ? circle_radius(k->fit) : NAN, "m");
+        add(s, "bank min", k->bmin * 180.0 / WISEI_PI, "deg");
+        add(s, "bank max", k->bmax * 180.0 / WISEI_PI, "deg");
+        add(s, "H min", k->hmin, "m");
+        add(s, "H max", k->hmax, "m");
+        add(s, "heading change", k->turned * 180.0 / WISEI_PI, "deg");
+    }
+    if (sc->has_tip) add(s, "wing tip clearance (least)", k->tip_min, "m");
+    if (sc->rest) {
+        add(s, "V at end", k->last.airspeed, "m/s");
+        add(s, "H at end", k->last.height, "m");
+        add(s, "theta at end", k->last.euler.theta * 180.0 / WISEI_PI, "deg");
+    }
+}
+
+wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int overwrite, const wise_sink *sink,
+                              wise_summary *summary)
+{
+    wise_craft *craft = NULL;
+    wise_state *state = NULL;
+    wise_schedule *sched = NULL;
+    wise_control_law law = wise_control_law_default();
+    wise_sink file = wise_sink_default(), tsink = wise_sink_default();
+    wise_run_def rd = wise_run_def_default();
+    wise_run_result res = wise_run_result_default();
+    tracker k;
+    wise_status st;
+    size_t n;
+    int c, i, pilot = 0;
+    if (!sc || !summary) return WISE_E_NULL;
+    n = summary->size;
+    if (!wisei_size_ok(n, sizeof *summary, sizeof *summary)) return WISE_E_SIZE;
+    *summary = wise_summary_default();
+    memset(&k, 0, sizeof k);
+    k.sc = sc;
+    if ((st = build(sc, &craft, &state)) != WISE_OK) goto done;
+    if ((st = wise_schedule_create(&sched)) != WISE_OK) goto done;
+    for (c = 0; c < WISE_CHANNEL_COUNT; c++)
+        if (sc->ch[c].n && (st = wise_schedule_set(sched, c, sc->ch[c].t, sc->ch[c].v, sc->ch[c].n, sc->ch[c].interp)) != WISE_OK)
+            goto done;
+    for (i = 0; i < SC_HOLDS; i++) pilot |= sc->hold[i].enabled;
+    if (pilot) {
+        wise_pilot_def p = wise_pilot_def_default();
+        wise_craft_def d = wise_craft_def_default();
+        wise_craft_get_def(craft, &d);
+        p.bank = sc->hold[SC_HOLD_BANK];
+        p.sideslip = sc->hold[SC_HOLD_SIDESLIP];
+        p.height = sc->hold[SC_HOLD_HEIGHT];
+        p.airspeed = sc->hold[SC_HOLD_AIRSPEED];
+        p.heading = sc->hold[SC_HOLD_HEADING];
+        if ((st = wise_pilot_create(&p, &d.limits, &law)) != WISE_OK) goto done;
+        rd.law = &law;
+    }
+    if (csv && (st = wise_sink_csv(csv, overwrite, &file)) != WISE_OK) goto done;
+    k.next[0] = csv ? &file : NULL;
+    k.next[1] = sink;
+    tsink.ctx = &k;
+    tsink.write = track;
+    rd.t_end = sc->t_end;
+    rd.integrator = sc->integrator;
+    rd.dt = sc->dt;
+    rd.rtol = sc->rtol;
+    rd.atol = sc->atol;
+    rd.schedule = sched;
+    rd.events = sc->events;
+    rd.nevents = sc->nevents;
+    rd.sink = &tsink;
+    rd.output_rate = sc->output_rate > 0 ? sc->output_rate : 50.0;
+    summary->run_status = wise_run(craft, state, &rd, &res);
+    summary->t_end = res.t_end;
+    summarise(sc, &k, &res, summary);
+    st = WISE_OK;
+done:
+    wise_sink_close(&file);
+    wise_control_law_release(&law);
+    wise_schedule_destroy(sched);
+    wise_state_destroy(state);
+    wise_craft_destroy(craft);
+    return st;
+}
