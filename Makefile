@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: all lib examples check test-run datagen-check header-check symbols-check install-check abi-check \
+.PHONY: all lib examples check test-run datagen-check cli-check header-check symbols-check install-check abi-check \
         abi-baseline bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -149,12 +149,16 @@ check: deps-test
 	$(MAKE) --no-print-directory test-run
 	@echo "== the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer"
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
-	$(MAKE) --no-print-directory datagen-check header-check symbols-check install-check abi-check
+	$(MAKE) --no-print-directory datagen-check cli-check header-check symbols-check install-check abi-check
 	@echo "== all checks passed"
 
 # The data generator refuses malformed files with file, line and reason.
 datagen-check: $(DATAGEN)
 	@sh tests/check_datagen.sh $(DATAGEN) data/wise8
+
+# The wise program: help, bad input, output files.
+cli-check: $(CLI)
+	@sh tests/check_cli.sh $(CLI)
 
 # Every public header compiles on its own, as C11 and as C++.
 header-check:

@@ -1,0 +1,46 @@
+#!/bin/sh
+# The wise program as a user meets it: help, the main job, bad input with a clear message and a
+# nonzero exit, and an existing output file never replaced without --force.
+# Usage: check_cli.sh WISE
+set -u
+wise=$1
+dir=$(mktemp -d "${TMPDIR:-/tmp}/wise-cli.XXXXXX")
+trap 'rm -rf "$dir"' EXIT
+fails=0
+# expect CODE PATTERN COMMAND...: the exit code and a fixed string in stdout+stderr
+expect() {
+    code=$1; pat=$2; shift 2
+    "$@" > "$dir/out" 2>&1; rc=$?
+    if [ "$rc" -ne "$code" ]; then echo "check-cli: '$*' exited $rc, expected $code"; cat "$dir/out"; fails=$((fails + 1)); return; fi
+    if ! grep -qF -- "$pat" "$dir/out"; then echo "check-cli: '$*' lacks '$pat':"; cat "$dir/out"; fails=$((fails + 1)); fi
+}
+expect 0 "commands:" "$wise" --help
+expect 2 "usage: wise COMMAND" "$wise"
+expect 2 "unknown command 'fly'" "$wise" fly
+expect 0 "turn-open-loop" "$wise" run --help
+expect 0 "--turn-rate" "$wise" trim --help
+expect 0 "wise modes" "$wise" modes --help
+expect 0 "libwise" "$wise" version
+expect 0 "alpha: -1.420 deg" "$wise" trim --speed 40 --height 1.7
+expect 0 "turn radius: 600.0 m" "$wise" trim --speed 40 --height 2 --turn-rate 3.82
+expect 0 "Dutch roll" "$wise" modes
+expect 1 "no trim: no physical solution" "$wise" trim --speed 12
+expect 2 "--speed needs a number, not 'fast'" "$wise" trim --speed fast
+expect 2 "outside 1 to 100" "$wise" trim --speed 500
+expect 2 "unknown option '--colour'" "$wise" trim --colour red
+expect 2 "exclude each other" "$wise" trim --bank 10 --rest
+expect 2 "--thrust must be esdu or vp" "$wise" trim --thrust jet
+expect 2 "which flight?" "$wise" run
+expect 2 "neither a shipped case" "$wise" run hovercraft
+expect 2 "cannot open the file" "$wise" run "$dir/missing.scn"
+printf '[run]\nend = 10\n[schedule]\nelevator = step 0:0 5:1 3:2\n' > "$dir/bad.scn"
+expect 2 "bad.scn:4: the times of 'elevator' must increase" "$wise" run "$dir/bad.scn"
+printf '[run]\nname = mine\nend = 1\n[initial]\nkind = trim\nspeed = 40\nheight = 1.7\n' > "$dir/mine.scn"
+expect 0 "end time: 1.00 s" "$wise" run "$dir/mine.scn"
+echo "keep me" > "$dir/out.csv"
+expect 2 "exists; not replacing it" "$wise" run "$dir/mine.scn" --out "$dir/out.csv"
+if [ "$(cat "$dir/out.csv")" != "keep me" ]; then echo "check-cli: an existing output file was changed"; fails=$((fails + 1)); fi
+expect 0 "time history: $dir/out.csv" "$wise" run "$dir/mine.scn" --out "$dir/out.csv" --force
+if ! head -1 "$dir/out.csv" | grep -q "time \[s\]"; then echo "check-cli: --force did not write the history"; fails=$((fails + 1)); fi
+[ "$fails" -eq 0 ] || exit 1
+echo "check-cli: 24 command lines behave as documented"

@@ -1,0 +1,191 @@
+/* Scenario files: the reader's refusals, and the thesis' four flights against its figures. */
+#include "testutil.h"
+#include <stdlib.h>
+
+static void refused(const char *text, long line, const char *reason)
+{
+    wise_scenario *s = NULL;
+    wise_error_info e = wise_error_info_default();
+    wise_status st = wise_scenario_parse(text, strlen(text), "bad.scn", &s, &e);
+    if (st == WISE_OK) fail_msg("accepted: %s", text);
+    assert_null(s);
+    assert_string_equal(e.source, "bad.scn");
+    if (e.line != line) fail_msg("line %ld, expected %ld (%s)", e.line, line, e.message);
+    if (!strstr(e.message, reason)) fail_msg("'%s' lacks '%s'", e.message, reason);
+}
+
+static void test_reader_refusals(void **state)
+{
+    char big[70000], longline[700];
+    (void)state;
+    refused("[run]\nend = 10\n[nowhere]\n", 3, "unknown section [nowhere]");
+    refused("[run]\nspeed = 10\n", 2, "unknown key 'speed' in [run]");
+    refused("[run]\nend = ten\n", 2, "needs a number");
+    refused("[run]\nend = -1\n", 2, "outside");
+    refused("[run]\nintegrator = euler\n", 2, "cannot be 'euler'");
+    refused("end = 10\n", 1, "before any [section]");
+    refused("[run]\nend\n", 2, "key = value");
+    refused("[schedule]\nelevator = step 0:0 5:1 3:2\n", 2, "must increase");
+    refused("[schedule]\npower = step 0:1.5\n", 2, "outside 0 to 1");
+    refused("[schedule]\nelevator = jump 0:0\n", 2, "cannot be 'jump'");
+    refused("[schedule]\nflaps = step 0:0\n", 2, "cannot be 'flaps'");
+    refused("[schedule]\nelevator = step 0\n", 2, "TIME:VALUE");
+    refused("[pilot]\nbank = 10 from 5 to 2\n", 2, "ends before it starts");
+    refused("[pilot]\nbank = 10 until 5\n", 2, "expected 'from' or 'to'");
+    refused("[pilot]\nheading = 90\n", 0, "add a bank hold");
+    refused("[events]\nsplash = depth 0 down\n", 2, "must read");
+    refused("[events]\nsplash = height 0 sideways\n", 2, "cannot be 'sideways'");
+    refused("[initial]\nkind = trim\nturn_rate = 0\nspeed = 40\n[report]\nat = 1\n", 0, "needs turn_rate or bank");
+    refused("[report]\ntip = 1 2\n", 2, "X Y Z");
+    memset(longline, 'x', sizeof longline);
+    longline[sizeof longline - 1] = '\0';
+    refused(longline, 1, "longer than 512");
+    memset(big, '#', sizeof big);
+    big[sizeof big - 1] = '\0';
+    refused(big, 0, "larger than");
+    {
+        wise_scenario *s = NULL;
+        wise_error_info e = wise_error_info_default();
+        assert_status(wise_scenario_load("/nonexistent/x.scn", &s, &e), WISE_E_IO);
+        assert_non_null(strstr(e.message, "cannot open"));
+        assert_status(wise_scenario_builtin("nosuch", &s), WISE_E_ARGUMENT);
+    }
+}
+
+static void test_builtins_parse(void **state)
+{
+    size_t i, n = 0;
+    const char *name;
+    (void)state;
+    for (i = 0; (name = wise_scenario_builtin_name(i)) != NULL; i++) {
+        wise_scenario *s = NULL;
+        assert_ok(wise_scenario_builtin(name, &s));
+        assert_string_equal(wise_scenario_name(s), name);
+        assert_true(strlen(wise_scenario_title(s)) > 10);
+        wise_scenario_destroy(s);
+        n++;
+    }
+    assert_int_equal(n, 6);
+}
+
+static wise_summary fly(const char *name)
+{
+    wise_scenario *s = NULL;
+    wise_summary sum = wise_summary_default();
+    size_t i;
+    assert_ok(wise_scenario_builtin(name, &s));
+    assert_ok(wise_scenario_run(s, NULL, 0, NULL, &sum));
+    print_message("%s:\n", name);
+    for (i = 0; i < sum.count; i++) print_message("  %s: %.4g %s\n", sum.line[i].label, sum.line[i].value, sum.line[i].unit);
+    wise_scenario_destroy(s);
+    return sum;
+}
+
+static double get(const wise_summary *s, const char *label)
+{
+    double v;
+    if (wise_summary_get(s, label, &v) != WISE_OK) fail_msg("no summary line '%s'", label);
+    return v;
+}
+
+/* Table 4.1: full power, elevator -12 deg at 25 s: on the water until the step, lift-off
+ * (H = 0.72 m) at 26 +- 1.5 s, take-off distance (to H = 1 m) 500 +- 150 m, climbing out
+ * (H > 3 m at 31 s). */
+static void test_takeoff(void **state)
+{
+    wise_summary s = fly("takeoff");
+    (void)state;
+    assert_ok(s.run_status);
+    assert_true(get(&s, "H at 25 s") < 0.72);
+    assert_true(get(&s, "lift-off (H = 0.72 m)") > 25.0);
+    assert_close(get(&s, "lift-off (H = 0.72 m)"), 26.0, 1.5);
+    assert_close(get(&s, "take-off distance"), 500.0, 150.0);
+    assert_true(get(&s, "H at 31 s") > 3.0);
+}
+
+/* Table 4.2: V and H hold (the trim issue: 0.1 m/s and 0.02 m). */
+static void test_cruise(void **state)
+{
+    wise_summary s = fly("cruise");
+    (void)state;
+    assert_ok(s.run_status);
+    assert_true(get(&s, "V drift (largest |V - V0|)") < 0.1);
+    assert_true(get(&s, "H drift (largest |H - H0|)") < 0.02);
+}
+
+/* The 600 m turn with the bank, sideslip, height and speed held: radius 600 +- 150 m for 35 s,
+ * H between 1 and 4 m, the lower wing tip clear of the water. */
+static void test_turn(void **state)
+{
+    wise_summary s = fly("turn");
+    (void)state;
+    assert_ok(s.run_status);
+    assert_close(s.t_end, 35.0, 1e-9);
+    assert_close(get(&s, "turn radius"), 600.0, 150.0);
+    assert_true(get(&s, "H min") > 1.0 && get(&s, "H max") < 4.0);
+    assert_true(get(&s, "wing tip clearance (least)") > 0.0);
+    assert_true(isnan(get(&s, "into the water (H = -0.5 m)")));
+}
+
+/* The thesis' open-loop turn controls with nobody holding the bank: the lateral divergence puts
+ * the craft into the water within about 10 to 17 s (results.md). */
+static void test_turn_open_loop(void **state)
+{
+    wise_summary s = fly("turn-open-loop");
+    double t = get(&s, "into the water (H = -0.5 m)");
+    (void)state;
+    assert_ok(s.run_status);
+    assert_true(t > 8.0 && t < 17.0);
+    assert_true(get(&s, "wing tip clearance (least)") < 0.0);
+}
+
+/* Landing from H = 2 m, 30 m/s at idle: touchdown within 1 to 4 s; V at 19.5 s between 5 and
+ * 16 m/s (the thesis: 10.3); at the end the craft floats at rest. */
+static void test_landing(void **state)
+{
+    wise_summary s = fly("landing");
+    (void)state;
+    assert_ok(s.run_status);
+    assert_true(get(&s, "touchdown (water force 100 N)") > 1.0 && get(&s, "touchdown (water force 100 N)") < 4.0);
+    assert_true(get(&s, "V at 19.5 s") > 5.0 && get(&s, "V at 19.5 s") < 16.0);
+    assert_close(get(&s, "H at end"), 0.0, 0.02);
+    assert_close(get(&s, "theta at end"), 0.0, 0.5);
+    assert_true(get(&s, "V at end") < 1.5);
+}
+
+static void test_existing_output_kept(void **state)
+{
+    char path[] = "/tmp/wise-scn-XXXXXX";
+    int fd = mkstemp(path);
+    FILE *f;
+    char line[64];
+    wise_scenario *s = NULL;
+    wise_summary sum = wise_summary_default();
+    (void)state;
+    f = fdopen(fd, "w");
+    fputs("mine\n", f);
+    fclose(f);
+    assert_ok(wise_scenario_builtin("cruise", &s));
+    assert_status(wise_scenario_run(s, path, 0, NULL, &sum), WISE_E_EXISTS);
+    f = fopen(path, "r");
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_string_equal(line, "mine\n");
+    fclose(f);
+    remove(path);
+    wise_scenario_destroy(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_reader_refusals),
+        cmocka_unit_test(test_builtins_parse),
+        cmocka_unit_test(test_takeoff),
+        cmocka_unit_test(test_cruise),
+        cmocka_unit_test(test_turn),
+        cmocka_unit_test(test_turn_open_loop),
+        cmocka_unit_test(test_landing),
+        cmocka_unit_test(test_existing_output_kept),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
