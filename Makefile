@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: all lib examples check test-run datagen-check cli-check header-check symbols-check install-check abi-check \
+.PHONY: all lib examples check test-run datagen-check cli-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -149,12 +149,20 @@ check: deps-test
 	$(MAKE) --no-print-directory test-run
 	@echo "== the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer"
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
-	$(MAKE) --no-print-directory datagen-check cli-check header-check symbols-check install-check abi-check
+	$(MAKE) --no-print-directory datagen-check cli-check python-check header-check symbols-check install-check abi-check
 	@echo "== all checks passed"
 
 # The data generator refuses malformed files with file, line and reason.
 datagen-check: $(DATAGEN)
 	@sh tests/check_datagen.sh $(DATAGEN) data/wise8
+
+# The Python binding's tests, against the library just built (standard library only; the numpy
+# parts run when numpy is there).
+PYTHON ?= python3
+python-check: $(BUILD)/libwise.so
+	@if command -v $(PYTHON) >/dev/null 2>&1; then \
+	  WISE_LIBRARY=$(CURDIR)/$(SHARED) $(PYTHON) -m unittest discover -s bindings/python/tests; \
+	else echo "python-check: $(PYTHON) not found; the Python binding is not tested"; exit 1; fi
 
 # The wise program: help, bad input, output files.
 cli-check: $(CLI)
@@ -218,7 +226,17 @@ run: $(CLI)
 	./$(CLI) run takeoff --out $(BUILD)/takeoff.csv --force
 
 # --- install ---------------------------------------------------------------------------------
-install: install-lib install-headers install-pc install-bin
+install: install-lib install-headers install-pc install-bin install-python
+
+# The Python package, where this Python looks for site packages under PREFIX; it is told where
+# the library went.
+PYDIR ?= $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_path("purelib", vars={"base": "$(PREFIX)", "platbase": "$(PREFIX)"}))' 2>/dev/null)
+install-python:
+	@if [ -z "$(PYDIR)" ]; then echo "install-python: $(PYTHON) not found; the Python package is not installed"; exit 0; fi; \
+	install -d $(DESTDIR)$(PYDIR)/wise && \
+	install -m 644 bindings/python/wise/*.py $(DESTDIR)$(PYDIR)/wise/ && \
+	printf '"""Written by make install."""\nLIBDIR = "%s"\n' "$(LIBDIR)" > $(DESTDIR)$(PYDIR)/wise/_install.py && \
+	echo "  installed the Python package in $(DESTDIR)$(PYDIR)/wise"
 
 install-bin: $(CLI)
 	install -d $(DESTDIR)$(BINDIR)
@@ -245,6 +263,7 @@ uninstall:
 	      $(DESTDIR)$(LIBDIR)/$(SONAME) $(DESTDIR)$(LIBDIR)/libwise.so $(DESTDIR)$(PKGCONFIGDIR)/wise.pc
 	rm -rf $(DESTDIR)$(INCLUDEDIR)/wise
 	rm -f $(DESTDIR)$(BINDIR)/wise
+	if [ -n "$(PYDIR)" ]; then rm -rf $(DESTDIR)$(PYDIR)/wise; fi
 
 clean:
 	rm -rf $(BUILD)

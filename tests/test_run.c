@@ -133,7 +133,24 @@ static void test_rk45_against_rk4(void **state)
     wise_craft_destroy(c);
 }
 
-/* The pilot holds the bank of a 600 m turn, zero sideslip, 2 m of height and 40 m/s for 60 s. */
+/* The pilot rolls the WiSE-8 from level flight into the bank of a 600 m turn at 40 m/s and
+ * holds it with zero sideslip, H = 2 m and 40 m/s: after 20 s to roll in and settle, for 60 s
+ * the bank stays within 1 deg, the sideslip within 1 deg and H within 0.1 m. */
+typedef struct hold_watch {
+    double target, worst_bank, worst_beta, worst_h;
+} hold_watch;
+
+static wise_status watch(void *ctx, const wise_record *r)
+{
+    hold_watch *w = (hold_watch *)ctx;
+    if (r->time >= 20.0) {
+        w->worst_bank = fmax(w->worst_bank, fabs(r->euler.phi - w->target));
+        w->worst_beta = fmax(w->worst_beta, fabs(r->beta));
+        w->worst_h = fmax(w->worst_h, fabs(r->height - 2.0));
+    }
+    return WISE_OK;
+}
+
 static void test_pilot_holds_bank_and_height(void **state)
 {
     wise_craft *c = NULL;
@@ -144,42 +161,51 @@ static void test_pilot_holds_bank_and_height(void **state)
     wise_pilot_def p = wise_pilot_def_default();
     wise_control_law law;
     wise_run_def d = wise_run_def_default();
-    double worst_bank = 0, worst_beta = 0, worst_h = 0, tt;
-    int k;
+    wise_run_result r = wise_run_result_default(), r2 = wise_run_result_default();
+    wise_sink sink = wise_sink_default();
+    hold_watch w = {0, 0, 0, 0};
+    double y1[WISE_STATE_DIM], y2[WISE_STATE_DIM];
+    wise_state *s2;
     (void)state;
     assert_ok(wise_wise8_create(NULL, &c));
     assert_ok(wise_craft_get_def(c, &cd));
     s = make_state(c);
     q.height = 2.0;
     assert_ok(wise_trim(c, &q, &t, s)); /* level: the pilot rolls into the turn */
+    s2 = make_state(c);
+    assert_ok(wise_state_copy(s2, s));
     p.bank.enabled = p.sideslip.enabled = p.height.enabled = p.airspeed.enabled = 1;
-    p.bank.target = atan(40.0 * 40.0 / (600 * WISE_G0));
+    p.bank.target = w.target = atan(40.0 * 40.0 / (600 * WISE_G0));
     p.height.target = 2.0;
     p.airspeed.target = 40.0;
     p.bank.t_end = p.sideslip.t_end = p.height.t_end = p.airspeed.t_end = 1e9;
     assert_ok(wise_pilot_create(&p, &cd.limits, &law));
+    sink.ctx = &w;
+    sink.write = watch;
     d.law = &law;
-    for (k = 0; k < 70; k++) {
-        wise_run_result r = wise_run_result_default();
-        wise_condition cond = wise_condition_default();
-        assert_ok(wise_state_get_time(s, &tt));
-        d.t_end = tt + 1.0;
-        assert_ok(wise_run(c, s, &d, &r));
-        law.reset = NULL; /* keep the integrators from one second to the next */
-        assert_ok(wise_craft_condition(c, s, &cond));
-        if (k >= 10) { /* the first 10 s roll it in */
-            worst_bank = fmax(worst_bank, fabs(cond.euler.phi - p.bank.target));
-            worst_beta = fmax(worst_beta, fabs(cond.beta));
-            worst_h = fmax(worst_h, fabs(cond.height - 2.0));
-        }
-    }
-    print_message("pilot, 60 s after rolling in: bank within %.3f deg, sideslip within %.3f deg, H within %.4f m\n",
-                  worst_bank / TEST_DEG, worst_beta / TEST_DEG, worst_h);
-    assert_true(worst_bank < 1 * TEST_DEG);
-    assert_true(worst_beta < 1 * TEST_DEG);
-    assert_true(worst_h < 0.1);
+    d.sink = &sink;
+    d.output_rate = 50.0;
+    d.t_end = 80.0;
+    assert_ok(wise_run(c, s, &d, &r));
+    print_message("pilot, 20 to 80 s: bank within %.3f deg, sideslip within %.3f deg, H within %.4f m\n",
+                  w.worst_bank / TEST_DEG, w.worst_beta / TEST_DEG, w.worst_h);
+    assert_true(w.worst_bank < 1 * TEST_DEG);
+    assert_true(w.worst_beta < 1 * TEST_DEG);
+    assert_true(w.worst_h < 0.1);
+    /* flown in two halves from the same base controls, the run lands on the same state */
+    d.sink = NULL;
+    d.t_end = 40.0;
+    assert_ok(wise_run(c, s2, &d, &r2));
+    law.reset = NULL; /* the second half continues the pilot's integrators */
+    d.t_end = 80.0;
+    assert_ok(wise_run(c, s2, &d, &r2));
+    assert_ok(wise_state_get_vector(s, y1));
+    assert_ok(wise_state_get_vector(s2, y2));
+    assert_close(y2[0], y1[0], 1e-6 * fabs(y1[0]));
+    assert_close(y2[13], y1[13], 1e-9);
     wise_control_law_release(&law);
     wise_state_destroy(s);
+    wise_state_destroy(s2);
     wise_craft_destroy(c);
 }
 

@@ -251,13 +251,17 @@ typedef struct wise_run_result {
     long rejected;        /* rejected steps (RK45) */
     long evaluations;     /* derivative evaluations */
     long records;         /* records written */
+    wise_controls controls; /* the controls in force at the end (schedule and law applied) */
 } wise_run_result;
 
 /* A zeroed result with size set. */
 WISE_API wise_run_result wise_run_result_default(void);
 
 /* Runs the state forward. On success the state is at t_end (or at the stopping event). On a
- * failure the state holds the last good step and result says where. Errors: WISE_E_NULL,
+ * failure the state holds the last good step and result says where. The state's controls are
+ * the base that the schedule and the control law work from, and stay as they were: the controls
+ * in force are in each record and, at the end, in result->controls; so a run may be continued by
+ * another from the same base. Errors: WISE_E_NULL,
  * WISE_E_SIZE, WISE_E_NONFINITE, WISE_E_RANGE (t_end not after the state's time, dt, tolerances,
  * integrator, too many events, a schedule outside the craft's limits), the control law's, the
  * sink's and the step's errors, WISE_E_NOCONVERGE (RK45 step below 1e-12 s). */

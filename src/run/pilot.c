@@ -39,7 +39,7 @@ wise_pilot_def wise_pilot_def_default(void)
     memset(&d, 0, sizeof d);
     d.size = sizeof d;
     d.rate = 100.0;
-    d.bank_kp = 0.4;   d.bank_kd = 0.25;  d.bank_ki = 0.05;
+    d.bank_kp = 0.4;   d.bank_kd = 0.25;  d.bank_ki = 0.1;
     d.beta_kp = 2.0;   d.beta_kr = 1.5;   d.beta_ki = 0.5;
     d.pitch_kp = 0.6;  d.pitch_kq = 0.25;
     d.height_kp = 0.04; d.height_kd = 0.06; d.height_ki = 0.01;
@@ -54,12 +54,14 @@ static int active(const wise_hold *h, double t) { return h->enabled && t >= h->t
 
 static double clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
 
-/* PID output u = base + k * (p_term + ki * integral) within [lo, hi]; the integral grows only
- * while the output is inside its limits (anti-windup). */
+/* PID output u = base + k * (p_term + ki * integral) within [lo, hi]. Anti-windup twice over:
+ * the integral grows only while the output is inside its limits, and only while the error is
+ * within window (conditional integration: a large manoeuvre is left to the proportional term,
+ * the integral only trims the steady state). */
 static double pid(double base, double scale, double pd, double ki, double *integ, double e, double dt,
-                  double lo, double hi)
+                  double lo, double hi, double window)
 {
-    double trial = *integ + e * dt, u = base + scale * (pd + ki * trial);
+    double trial = fabs(e) < window ? *integ + e * dt : *integ, u = base + scale * (pd + ki * trial);
     if (u > lo && u < hi) *integ = trial;
     else u = base + scale * (pd + ki * *integ);
     return clampd(u, lo, hi);
@@ -81,13 +83,13 @@ static wise_status pilot_update(void *ctx, const wise_condition *c, double dt, c
         }
         e = target - c->euler.phi;
         out->aileron = pid(in->aileron, scale, d->bank_kp * e - d->bank_kd * c->rates_body.x, d->bank_ki,
-                           &p->i_bank, e, dt, p->lim.aileron_min, p->lim.aileron_max);
+                           &p->i_bank, e, dt, p->lim.aileron_min, p->lim.aileron_max, 3.0 * WISEI_DEG);
     }
     if (active(&d->sideslip, t)) {
         /* Cn_delta_r < 0: a rudder to the left (negative) yaws the nose right and reduces beta */
         double e = d->sideslip.target - c->beta;
         out->rudder = pid(in->rudder, scale, d->beta_kp * e + d->beta_kr * c->rates_body.z, d->beta_ki,
-                          &p->i_beta, e, dt, p->lim.rudder_min, p->lim.rudder_max);
+                          &p->i_beta, e, dt, p->lim.rudder_min, p->lim.rudder_max, 10.0 * WISEI_DEG);
     }
     if (active(&d->height, t)) {
         double e = d->height.target - c->height, hdot = -c->vel_ned.z, cmd, trial;
@@ -106,7 +108,7 @@ static wise_status pilot_update(void *ctx, const wise_condition *c, double dt, c
     }
     if (active(&d->airspeed, t)) {
         double e = d->airspeed.target - c->airspeed;
-        out->power = pid(in->power, 1.0, d->speed_kp * e, d->speed_ki, &p->i_speed, e, dt, 0.0, 1.0);
+        out->power = pid(in->power, 1.0, d->speed_kp * e, d->speed_ki, &p->i_speed, e, dt, 0.0, 1.0, 2.0);
     }
     return WISE_OK;
 }

@@ -292,7 +292,7 @@ wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_
 done:
     memcpy(state->y, y, sizeof y);
     state->time = t;
-    state->controls = result->steps > 0 ? r.u : r.base;
+    result->controls = r.u;
     result->t_end = t;
     return st;
 }

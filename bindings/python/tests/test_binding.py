@@ -1,0 +1,272 @@
+"""The Python binding: the C API's main paths from Python, Python force models, errors, leaks."""
+import ctypes
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import wise  # noqa: E402
+from wise import _lib as L  # noqa: E402
+
+G0 = 9.80665
+
+
+class Push(wise.PythonModel):
+    """A constant body force, and fuel flow, written in Python."""
+    name = "push"
+
+    def __init__(self, fx):
+        super().__init__()
+        self.fx = fx
+        self.calls = 0
+
+    def wrench(self, c):
+        self.calls += 1
+        return (self.fx, 0.0, 0.0), (0.0, 0.0, 0.0)
+
+    def fuel_flow(self, c):
+        return 0.0
+
+
+class Broken(wise.PythonModel):
+    def wrench(self, c):
+        raise RuntimeError("model exploded at t = %g" % c.time)
+
+
+class TestLayout(unittest.TestCase):
+    def test_struct_sizes_match_the_library(self):
+        # each default initialiser sets size to the C sizeof
+        self.assertEqual(L.lib.wise_condition_default().size, ctypes.sizeof(L.Condition))
+        self.assertEqual(L.lib.wise_craft_def_default().size, ctypes.sizeof(L.CraftDef))
+        self.assertEqual(L.lib.wise_model_default().size, ctypes.sizeof(L.Model))
+        self.assertEqual(L.lib.wise_wise8_options_default().size, ctypes.sizeof(L.Wise8Options))
+        self.assertEqual(L.lib.wise_trim_request_default().size, ctypes.sizeof(L.TrimRequest))
+        self.assertEqual(L.lib.wise_trim_result_default().size, ctypes.sizeof(L.TrimResult))
+        self.assertEqual(L.lib.wise_pilot_def_default().size, ctypes.sizeof(L.PilotDef))
+        self.assertEqual(L.lib.wise_run_def_default().size, ctypes.sizeof(L.RunDef))
+        self.assertEqual(L.lib.wise_run_result_default().size, ctypes.sizeof(L.RunResult))
+
+    def test_version(self):
+        self.assertRegex(wise.version(), r"^\d+\.\d+\.\d+$")
+        self.assertTrue(os.path.exists(wise.library_path) or "libwise" in wise.library_path)
+
+
+class TestCore(unittest.TestCase):
+    def test_free_fall_closed_form(self):
+        c = wise.Craft.create(mass=10.0)
+        c.set_model("gravity", wise.BuiltinModel.gravity())
+        s = c.state()
+        for _ in range(300):
+            s.step(c, 0.01)
+        self.assertAlmostEqual(s.pos_ned[2], 0.5 * G0 * 9.0, places=9)
+        self.assertAlmostEqual(s.vel_body[2], 3.0 * G0, places=9)
+
+    def test_attitude_round_trip(self):
+        c = wise.Craft.create()
+        s = c.state()
+        s.euler = (0.1, -0.2, 0.3)
+        for a, b in zip(s.euler, (0.1, -0.2, 0.3)):
+            self.assertAlmostEqual(a, b, places=12)
+        q = s.quat
+        self.assertAlmostEqual(sum(x * x for x in q), 1.0, places=14)
+        self.assertAlmostEqual(s.dcm[0][2], -math.sin(-0.2), places=14)
+
+    def test_bad_input_raises_and_leaves_state(self):
+        c = wise.Craft.create()
+        s = c.state()
+        s.vel_body = (1.0, 2.0, 3.0)
+        with self.assertRaises(wise.WiseError) as e:
+            s.vel_body = (float("nan"), 0.0, 0.0)
+        self.assertEqual(e.exception.name, "WISE_E_NONFINITE")
+        with self.assertRaises(wise.WiseError) as e:
+            s.mass = -1.0
+        self.assertEqual(e.exception.name, "WISE_E_MASS")
+        with self.assertRaises(wise.WiseError) as e:
+            s.step(c, 0.0)
+        self.assertEqual(e.exception.name, "WISE_E_TIMESTEP")
+        with self.assertRaises(wise.WiseError):
+            s.controls = {"power": 2.0}
+        with self.assertRaises(wise.WiseError) as e:
+            wise.Craft.create(mass=0.0)
+        self.assertEqual(e.exception.name, "WISE_E_MASS")
+        with self.assertRaises(wise.WiseError) as e:
+            wise.Craft.create(inertia=(1, 1, 1, 5, 0, 0))
+        self.assertEqual(e.exception.name, "WISE_E_INERTIA")
+        self.assertEqual(s.vel_body, (1.0, 2.0, 3.0))
+
+
+class TestModels(unittest.TestCase):
+    def test_python_model_in_and_out(self):
+        c = wise.Craft.create(mass=100.0)
+        m = Push(50.0)
+        c.set_model("prop", m)
+        s = c.state()
+        for _ in range(100):
+            s.step(c, 0.01)
+        self.assertAlmostEqual(s.vel_body[0], 0.5 * 1.0, places=12)
+        self.assertEqual(m.calls, 400)
+        f = s.forces(c)
+        self.assertEqual(f["prop"][0], (50.0, 0.0, 0.0))
+        c.set_model("prop", None)
+        for _ in range(100):
+            s.step(c, 0.01)
+        self.assertAlmostEqual(s.vel_body[0], 0.5, places=12)
+
+    def test_exception_in_a_model_is_a_step_error(self):
+        c = wise.Craft.create()
+        c.set_model("aero", Broken())
+        s = c.state()
+        s.vel_body = (3.0, 0.0, 0.0)
+        with self.assertRaises(wise.WiseError) as e:
+            s.step(c, 0.01)
+        self.assertEqual(e.exception.name, "WISE_E_MODEL")
+        self.assertIsInstance(e.exception.__cause__, RuntimeError)
+        self.assertEqual(s.vel_body, (3.0, 0.0, 0.0))
+        self.assertEqual(s.time, 0.0)
+
+    def test_builtin_model_alone(self):
+        aero = wise.BuiltinModel.wise8_aero()
+        a = wise.deg(4)
+        cond = wise.condition(airspeed=40.0, alpha=a, height=1.0, density=1.225)
+        (fx, fy, fz), (mx, my, mz), _ = aero.eval(cond)
+        qs = 0.5 * 1.225 * 1600 * 64
+        self.assertAlmostEqual(fz, qs * (-0.061 * math.sin(a) - 1.364 * math.cos(a)), delta=1e-6 * qs)
+        self.assertAlmostEqual(my, qs * 6.35 * -0.1124, delta=1e-6 * qs)
+        prop = wise.BuiltinModel.wise8_propulsion("vp")
+        (t, _, _), (_, m, _), ff = prop.eval(wise.condition(airspeed=41.15, controls={"power": 1.0}))
+        self.assertAlmostEqual(t, 0.8 * 300 * 745.699872 / 41.15, places=6)
+        self.assertAlmostEqual(m, -1.5 * t, places=6)
+        self.assertAlmostEqual(ff, 0.0284, places=12)
+        with self.assertRaises(wise.WiseError):
+            prop.eval(wise.condition(controls={"power": 1.5}))
+
+    def test_python_model_alone(self):
+        (fx, _, _), _, _ = Push(7.0).eval(wise.condition())
+        self.assertEqual(fx, 7.0)
+        with self.assertRaises(wise.WiseError) as e:
+            Broken().eval(wise.condition())
+        self.assertIsInstance(e.exception.__cause__, RuntimeError)
+
+
+class TestFlight(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.craft = wise.Craft.wise8()
+
+    def test_cruise_trim_and_modes(self):
+        s = self.craft.state()
+        t = wise.trim(self.craft, speed=40, height=1.7, state=s)
+        self.assertAlmostEqual(wise.to_deg(t["alpha"]), -1.41, delta=0.05)
+        self.assertAlmostEqual(wise.to_deg(t["elevator"]), 0.7, delta=0.15)
+        self.assertTrue(0.25 <= t["power"] <= 0.40)
+        names = [m["name"] for m in wise.modes(self.craft, s)]
+        self.assertIn("short period", names)
+        self.assertIn("Dutch roll", names)
+        a, b = wise.linearize(self.craft, s)
+        self.assertEqual((len(a), len(a[0]), len(b[0])), (12, 12, 4))
+        self.assertAlmostEqual(a[wise.LINEAR_STATE.index("theta")][wise.LINEAR_STATE.index("q")], 1.0, places=6)
+
+    def test_trim_failure_reports(self):
+        with self.assertRaises(wise.WiseError) as e:
+            wise.trim(self.craft, speed=12, height=1.7)
+        self.assertEqual(e.exception.name, "WISE_E_NOSOLUTION")
+        self.assertGreater(e.exception.result["residual"], 1e-3)
+
+    def test_eigenvalues(self):
+        ev = sorted(wise.eigenvalues([[10, -35, 50, -24], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]),
+                    key=lambda z: z.real)
+        for got, want in zip(ev, (1, 2, 3, 4)):
+            self.assertAlmostEqual(got.real, want, places=10)
+
+    def test_run_with_schedule_pilot_events(self):
+        s = self.craft.state()
+        wise.trim(self.craft, kind="rest", state=s)
+        sched = wise.Schedule().set("power", [(0, 1.0)]).set("elevator", [(0, 0), (25, wise.deg(-12))])
+        hist, res = wise.run(self.craft, s, 30.0, schedule=sched, events=[("lift-off", 0.72, "up", False)],
+                             output_rate=10)
+        self.assertEqual(len(hist), 301)
+        self.assertEqual(res["events"][0]["name"], "lift-off")
+        self.assertAlmostEqual(res["events"][0]["time"], 26.0, delta=1.5)
+        self.assertGreater(max(hist["H"]), 3.0)
+        try:
+            import numpy
+        except ImportError:
+            numpy = None
+        if numpy is not None:
+            arr = hist.to_numpy()
+            self.assertEqual(arr["V"].shape, (301,))
+        s2 = self.craft.state()
+        wise.trim(self.craft, speed=40, height=2, state=s2)
+        pilot = wise.Pilot(self.craft, bank=wise.deg(15.2), sideslip=0.0, height=2.0, airspeed=40.0)
+        hist, _ = wise.run(self.craft, s2, 20.0, pilot=pilot)
+        self.assertAlmostEqual(wise.to_deg(hist["phi"][-1]), 15.2, delta=1.0)
+
+    def test_scenarios(self):
+        self.assertIn("takeoff", wise.Scenario.builtin_names())
+        summary, hist = wise.Scenario("takeoff").run()
+        self.assertAlmostEqual(summary["lift-off (H = 0.72 m)"][0], 26.0, delta=1.5)
+        self.assertEqual(summary["lift-off (H = 0.72 m)"][1], "s")
+        self.assertGreater(len(hist), 100)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "bad.scn")
+            with open(path, "w") as f:
+                f.write("[run]\nend = soon\n")
+            with self.assertRaises(wise.WiseError) as e:
+                wise.Scenario(path=path)
+            self.assertIn("bad.scn:2", str(e.exception))
+            out = os.path.join(d, "keep.csv")
+            with open(out, "w") as f:
+                f.write("mine\n")
+            with self.assertRaises(wise.WiseError) as e:
+                wise.Scenario("cruise").run(csv=out)
+            self.assertEqual(e.exception.name, "WISE_E_EXISTS")
+            with open(out) as f:
+                self.assertEqual(f.read(), "mine\n")
+
+
+class TestPlots(unittest.TestCase):
+    def test_plot_script(self):
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            self.skipTest("matplotlib is not installed (Debian: python3-matplotlib)")
+        import subprocess
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "examples", "python",
+                              "plot_flight.py")
+        with tempfile.TemporaryDirectory() as d:
+            subprocess.run([sys.executable, script, "cruise", "--out", d], check=True, capture_output=True)
+            for name in ("controls", "velocity", "height", "angles", "aero", "hydro", "x_balance"):
+                self.assertTrue(os.path.getsize(os.path.join(d, name + ".png")) > 1000, name)
+            again = subprocess.run([sys.executable, script, "cruise", "--out", d], check=True, capture_output=True,
+                                   text=True)
+            self.assertIn("exists; kept", again.stdout)
+
+
+def rss_kib():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") // 1024
+
+
+class TestLeaks(unittest.TestCase):
+    def test_100000_create_free_cycles(self):
+        def cycle():
+            c = wise.Craft.create(mass=5.0)
+            c.set_model("prop", Push(1.0))
+            c.set_model("gravity", wise.BuiltinModel.gravity())
+            s = c.state()
+            s.step(c, 0.01)
+            del s
+            c.close()
+        for _ in range(2000):
+            cycle()
+        before = rss_kib()
+        for _ in range(100000):
+            cycle()
+        grown = rss_kib() - before
+        self.assertLess(grown, 2048, "resident memory grew by %d KiB over 100,000 cycles" % grown)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,310 @@
+"""Loading libwise and mirroring its C types with ctypes (internal)."""
+import ctypes
+import ctypes.util
+import os
+
+WISE_VERSION_MAJOR = 0  # the ABI this binding speaks
+
+_here = os.path.dirname(os.path.abspath(__file__))
+
+
+def _candidates():
+    env = os.environ.get("WISE_LIBRARY")
+    if env:
+        yield env
+    try:
+        from . import _install  # written by make install: where the library went
+        yield os.path.join(_install.LIBDIR, "libwise.so.%d" % WISE_VERSION_MAJOR)
+    except ImportError:
+        pass
+    # the project's build folder, for a checkout: bindings/python/wise -> build/
+    yield os.path.normpath(os.path.join(_here, "..", "..", "..", "build", "libwise.so.%d" % WISE_VERSION_MAJOR))
+    found = ctypes.util.find_library("wise")
+    if found:
+        yield found
+    yield "libwise.so.%d" % WISE_VERSION_MAJOR
+
+
+def _load():
+    tried = []
+    for path in _candidates():
+        try:
+            return ctypes.CDLL(path), path
+        except OSError as e:
+            tried.append("%s (%s)" % (path, e))
+    raise ImportError("libwise not found; tried:\n  " + "\n  ".join(tried) +
+                      "\nset WISE_LIBRARY to the path of libwise.so.%d, or build it with 'make'" % WISE_VERSION_MAJOR)
+
+
+lib, path = _load()
+
+c_double = ctypes.c_double
+c_int = ctypes.c_int
+c_size_t = ctypes.c_size_t
+c_void_p = ctypes.c_void_p
+c_char_p = ctypes.c_char_p
+POINTER = ctypes.POINTER
+
+
+class Vec3(ctypes.Structure):
+    _fields_ = [("x", c_double), ("y", c_double), ("z", c_double)]
+
+    def __iter__(self):
+        return iter((self.x, self.y, self.z))
+
+    def __repr__(self):
+        return "Vec3(%g, %g, %g)" % (self.x, self.y, self.z)
+
+
+class Quat(ctypes.Structure):
+    _fields_ = [("q0", c_double), ("q1", c_double), ("q2", c_double), ("q3", c_double)]
+
+
+class Euler(ctypes.Structure):
+    _fields_ = [("phi", c_double), ("theta", c_double), ("psi", c_double)]
+
+
+class Mat3(ctypes.Structure):
+    _fields_ = [("m", (c_double * 3) * 3)]
+
+
+class Wrench(ctypes.Structure):
+    _fields_ = [("force", Vec3), ("moment", Vec3)]
+
+
+class Controls(ctypes.Structure):
+    _fields_ = [("elevator", c_double), ("aileron", c_double), ("rudder", c_double), ("power", c_double)]
+
+
+class Air(ctypes.Structure):
+    _fields_ = [("temperature", c_double), ("pressure", c_double), ("density", c_double),
+                ("sound_speed", c_double)]
+
+
+class ErrorInfo(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("source", ctypes.c_char * 256), ("line", ctypes.c_long),
+                ("message", ctypes.c_char * 256)]
+
+
+class Condition(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("time", c_double), ("pos_ned", Vec3), ("vel_body", Vec3),
+                ("rates_body", Vec3), ("quat", Quat), ("euler", Euler), ("dcm", Mat3), ("vel_ned", Vec3),
+                ("airspeed", c_double), ("alpha", c_double), ("beta", c_double), ("altitude", c_double),
+                ("height", c_double), ("air", Air), ("mach", c_double), ("g", c_double), ("mass", c_double),
+                ("controls", Controls)]
+
+
+WRENCH_FN = ctypes.CFUNCTYPE(c_int, c_void_p, POINTER(Condition), POINTER(Wrench))
+FUEL_FN = ctypes.CFUNCTYPE(c_int, c_void_p, POINTER(Condition), POINTER(c_double))
+RELEASE_FN = ctypes.CFUNCTYPE(None, c_void_p)
+
+
+class Model(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("name", c_char_p), ("ctx", c_void_p), ("wrench", WRENCH_FN),
+                ("fuel_flow", FUEL_FN), ("release", RELEASE_FN)]
+
+
+class Inertia(ctypes.Structure):
+    _fields_ = [(n, c_double) for n in ("ixx", "iyy", "izz", "jxy", "jxz", "jyz")]
+
+
+class Limits(ctypes.Structure):
+    _fields_ = [(n, c_double) for n in ("elevator_min", "elevator_max", "aileron_min", "aileron_max",
+                                        "rudder_min", "rudder_max")]
+
+
+class CraftDef(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("mass", c_double), ("inertia", Inertia), ("inertia_rate", Inertia),
+                ("wing_area", c_double), ("chord", c_double), ("span", c_double), ("float_height", c_double),
+                ("quat_gain", c_double), ("g", c_double), ("limits", Limits), ("hull_beam", c_double)]
+
+
+SLOT_COUNT = 4
+
+
+class Forces(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("total", Wrench), ("slot", Wrench * SLOT_COUNT), ("fuel_flow", c_double)]
+
+
+class Wise8Options(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("thrust", c_int), ("rates", c_int), ("sea_level_air", c_int), ("hydro", c_int)]
+
+
+class TrimRequest(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("kind", c_int), ("airspeed", c_double), ("height", c_double),
+                ("turn_rate", c_double), ("bank", c_double), ("mass", c_double), ("tolerance", c_double),
+                ("max_iterations", c_int)]
+
+
+class TrimResult(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("alpha", c_double), ("beta", c_double), ("theta", c_double),
+                ("phi", c_double), ("turn_rate", c_double), ("height", c_double), ("controls", Controls),
+                ("thrust", c_double), ("residual", c_double), ("iterations", c_int)]
+
+
+class Mode(ctypes.Structure):
+    _fields_ = [("kind", c_int), ("re", c_double), ("im", c_double), ("omega_n", c_double), ("zeta", c_double),
+                ("period", c_double), ("time_to_half", c_double), ("time_to_double", c_double)]
+
+
+class Hold(ctypes.Structure):
+    _fields_ = [("enabled", c_int), ("target", c_double), ("t_start", c_double), ("t_end", c_double)]
+
+
+class PilotDef(ctypes.Structure):
+    _fields_ = ([("size", c_size_t)] + [(n, Hold) for n in ("bank", "sideslip", "height", "airspeed", "heading")] +
+                [(n, c_double) for n in ("rate", "bank_kp", "bank_kd", "bank_ki", "beta_kp", "beta_kr", "beta_ki",
+                                         "pitch_kp", "pitch_kq", "height_kp", "height_kd", "height_ki",
+                                         "speed_kp", "speed_ki", "heading_kp", "max_bank", "max_pitch")])
+
+
+LAW_FN = ctypes.CFUNCTYPE(c_int, c_void_p, POINTER(Condition), c_double, POINTER(Controls), POINTER(Controls))
+
+
+class ControlLaw(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("name", c_char_p), ("ctx", c_void_p), ("update", LAW_FN),
+                ("reset", RELEASE_FN), ("release", RELEASE_FN), ("rate", c_double)]
+
+
+EVENT_FN = ctypes.CFUNCTYPE(c_int, c_void_p, POINTER(Condition), POINTER(c_double))
+
+
+class Event(ctypes.Structure):
+    _fields_ = [("kind", c_int), ("value", c_double), ("direction", c_int), ("stop", c_int), ("ctx", c_void_p),
+                ("fn", EVENT_FN), ("name", c_char_p)]
+
+
+STATE_DIM = 14
+
+
+class EventHit(ctypes.Structure):
+    _fields_ = [("index", c_int), ("time", c_double), ("y", c_double * STATE_DIM)]
+
+
+class Record(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("time", c_double), ("pos_ned", Vec3), ("height", c_double),
+                ("altitude", c_double), ("vel_body", Vec3), ("airspeed", c_double), ("alpha", c_double),
+                ("beta", c_double), ("gamma", c_double), ("euler", Euler), ("rates_body", Vec3), ("cv", c_double),
+                ("mass", c_double), ("controls", Controls), ("slot", Wrench * SLOT_COUNT), ("fuel_flow", c_double),
+                ("airspeed_kt", c_double), ("altitude_m", c_double), ("vertical_speed_fpm", c_double),
+                ("heading_deg", c_double), ("bank_deg", c_double), ("path_angle_deg", c_double),
+                ("sideslip_deg", c_double), ("turn_rate_dps", c_double)]
+
+
+WRITE_FN = ctypes.CFUNCTYPE(c_int, c_void_p, POINTER(Record))
+
+
+class Sink(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("ctx", c_void_p), ("write", WRITE_FN), ("close", RELEASE_FN)]
+
+
+class RunDef(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("t_end", c_double), ("integrator", c_int), ("dt", c_double),
+                ("rtol", c_double), ("atol", c_double), ("max_step", c_double), ("schedule", c_void_p),
+                ("law", POINTER(ControlLaw)), ("events", POINTER(Event)), ("nevents", c_size_t),
+                ("sink", POINTER(Sink)), ("output_rate", c_double)]
+
+
+MAX_EVENT_HITS = 32
+
+
+class RunResult(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("t_end", c_double), ("stopped", c_int), ("nhits", c_size_t),
+                ("hits", EventHit * MAX_EVENT_HITS), ("steps", ctypes.c_long), ("rejected", ctypes.c_long),
+                ("evaluations", ctypes.c_long), ("records", ctypes.c_long), ("controls", Controls)]
+
+
+class SummaryLine(ctypes.Structure):
+    _fields_ = [("label", ctypes.c_char * 64), ("value", c_double), ("unit", ctypes.c_char * 16)]
+
+
+SUMMARY_MAX = 40
+
+
+class Summary(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("run_status", c_int), ("t_end", c_double), ("count", c_size_t),
+                ("line", SummaryLine * SUMMARY_MAX)]
+
+
+def sized(cls):
+    """A zeroed struct of cls with its size member set, as the C initialisers do."""
+    s = cls()
+    s.size = ctypes.sizeof(cls)
+    return s
+
+
+def _proto(name, restype, *argtypes):
+    f = getattr(lib, name)
+    f.restype = restype
+    f.argtypes = list(argtypes)
+    return f
+
+
+P = POINTER
+_proto("wise_version", c_int)
+_proto("wise_version_string", c_char_p)
+_proto("wise_status_str", c_char_p, c_int)
+_proto("wise_status_name", c_char_p, c_int)
+_proto("wise_craft_def_default", CraftDef)
+_proto("wise_craft_create", c_int, P(CraftDef), P(c_void_p))
+_proto("wise_craft_destroy", None, c_void_p)
+_proto("wise_craft_get_def", c_int, c_void_p, P(CraftDef))
+_proto("wise_craft_set_def", c_int, c_void_p, P(CraftDef))
+_proto("wise_craft_set_model", c_int, c_void_p, c_int, P(Model))
+_proto("wise_craft_get_model", c_int, c_void_p, c_int, P(Model))
+_proto("wise_wise8_options_default", Wise8Options)
+_proto("wise_wise8_create", c_int, P(Wise8Options), P(c_void_p))
+_proto("wise_state_create", c_int, c_void_p, P(c_void_p))
+_proto("wise_state_destroy", None, c_void_p)
+_proto("wise_state_copy", c_int, c_void_p, c_void_p)
+for _n in ("time", "mass"):
+    _proto("wise_state_set_" + _n, c_int, c_void_p, c_double)
+    _proto("wise_state_get_" + _n, c_int, c_void_p, P(c_double))
+for _n in ("pos_ned", "vel_body", "rates_body"):
+    _proto("wise_state_set_" + _n, c_int, c_void_p, Vec3)
+    _proto("wise_state_get_" + _n, c_int, c_void_p, P(Vec3))
+_proto("wise_state_get_vel_ned", c_int, c_void_p, P(Vec3))
+_proto("wise_state_set_quat", c_int, c_void_p, Quat)
+_proto("wise_state_get_quat", c_int, c_void_p, P(Quat))
+_proto("wise_state_set_euler", c_int, c_void_p, Euler)
+_proto("wise_state_get_euler", c_int, c_void_p, P(Euler))
+_proto("wise_state_get_dcm", c_int, c_void_p, P(Mat3))
+_proto("wise_state_set_controls", c_int, c_void_p, Controls)
+_proto("wise_state_get_controls", c_int, c_void_p, P(Controls))
+_proto("wise_step", c_int, c_void_p, c_void_p, c_double)
+_proto("wise_craft_forces", c_int, c_void_p, c_void_p, P(Forces))
+_proto("wise_craft_condition", c_int, c_void_p, c_void_p, P(Condition))
+_proto("wise_condition_default", Condition)
+_proto("wise_condition_set_air", c_int, P(Condition), c_double, c_double, c_double)
+_proto("wise_condition_set_attitude", c_int, P(Condition), Euler)
+_proto("wise_model_default", Model)
+_proto("wise_model_gravity", Model)
+_proto("wise_model_eval", c_int, P(Model), P(Condition), P(Wrench), P(c_double))
+_proto("wise_model_release", None, P(Model))
+_proto("wise_wise8_aero", c_int, c_int, P(Model))
+_proto("wise_wise8_propulsion", c_int, c_int, P(Model))
+_proto("wise_wise8_hydro", c_int, c_int, c_void_p, P(Model))
+_proto("wise_trim_request_default", TrimRequest)
+_proto("wise_trim_result_default", TrimResult)
+_proto("wise_trim", c_int, c_void_p, P(TrimRequest), P(TrimResult), c_void_p)
+_proto("wise_linearize", c_int, c_void_p, c_void_p, P(c_double), P(c_double))
+_proto("wise_eigenvalues", c_int, P(c_double), c_size_t, P(c_double), P(c_double))
+_proto("wise_modes", c_int, c_void_p, c_void_p, P(Mode), P(c_size_t))
+_proto("wise_mode_name", c_char_p, c_int)
+_proto("wise_schedule_create", c_int, P(c_void_p))
+_proto("wise_schedule_destroy", None, c_void_p)
+_proto("wise_schedule_set", c_int, c_void_p, c_int, P(c_double), P(c_double), c_size_t, c_int)
+_proto("wise_pilot_def_default", PilotDef)
+_proto("wise_pilot_create", c_int, P(PilotDef), P(Limits), P(ControlLaw))
+_proto("wise_control_law_release", None, P(ControlLaw))
+_proto("wise_run_def_default", RunDef)
+_proto("wise_run_result_default", RunResult)
+_proto("wise_run", c_int, c_void_p, c_void_p, P(RunDef), P(RunResult))
+_proto("wise_scenario_load", c_int, c_char_p, P(c_void_p), P(ErrorInfo))
+_proto("wise_scenario_builtin", c_int, c_char_p, P(c_void_p))
+_proto("wise_scenario_builtin_name", c_char_p, c_size_t)
+_proto("wise_scenario_destroy", None, c_void_p)
+_proto("wise_scenario_name", c_char_p, c_void_p)
+_proto("wise_scenario_title", c_char_p, c_void_p)
+_proto("wise_scenario_run", c_int, c_void_p, c_char_p, c_int, P(Sink), P(Summary))
+_proto("wise_isa", c_int, c_double, P(Air))
