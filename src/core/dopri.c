@@ -6,6 +6,25 @@
 
 static wise_status stage_status(wise_status st) { return st == WISE_E_NONFINITE ? WISE_E_DIVERGED : st; }
 
+/* The cubic Hermite part of the dense output, through both ends with their slopes:
+ * y(s) = y0 + s (dy + (1-s)(h k0 - dy + s (dy - h k1 - (h k0 - dy)))) ; r[4] is the extra
+ * fourth-order term of Dormand-Prince (zero for RK4). */
+static void hermite(wisei_dense *d, double t, double h, const double *y, const double *ynew,
+                    const double *k0, const double *k1)
+{
+    int i;
+    d->t0 = t;
+    d->h = h;
+    for (i = 0; i < NY; i++) {
+        double dy = ynew[i] - y[i], bspl = h * k0[i] - dy;
+        d->r[0][i] = y[i];
+        d->r[1][i] = dy;
+        d->r[2][i] = bspl;
+        d->r[3][i] = dy - h * k1[i] - bspl;
+        d->r[4][i] = 0.0;
+    }
+}
+
 wise_status wisei_dopri_step(const wise_craft *c, double t, const double *y, const double *k1,
                              const wise_controls *u, double h, double rtol, double atol, double *ynew,
                              double *k7, double *err, wisei_dense *dense)
@@ -49,16 +68,9 @@ wise_status wisei_dopri_step(const wise_craft *c, double t, const double *y, con
     }
     *err = sqrt(s / NY);
     if (dense) {
-        dense->t0 = t;
-        dense->h = h;
-        for (i = 0; i < NY; i++) {
-            double dy = ynew[i] - y[i], bspl = h * k1[i] - dy;
-            dense->r[0][i] = y[i];
-            dense->r[1][i] = dy;
-            dense->r[2][i] = bspl;
-            dense->r[3][i] = dy - h * k7[i] - bspl;
+        hermite(dense, t, h, y, ynew, k1, k7);
+        for (i = 0; i < NY; i++)
             dense->r[4][i] = h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
-        }
     }
     return WISE_OK;
 }
@@ -86,17 +98,6 @@ wise_status wisei_rk4_step(const wise_craft *c, double t, const double *y, const
     for (i = 0; i < NY; i++) ynew[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
     if (!wisei_all_finite(ynew, NY)) return WISE_E_DIVERGED;
     if ((st = wisei_eval(c, t + h, ynew, u, kend, NULL)) != WISE_OK) return stage_status(st);
-    /* cubic Hermite through both ends with their slopes, written in the dense-output form:
-     * y(s) = y0 + s (dy + (1-s)(h k1 - dy + s (dy - h kend - (h k1 - dy)))) */
-    dense->t0 = t;
-    dense->h = h;
-    for (i = 0; i < NY; i++) {
-        double dy = ynew[i] - y[i], bspl = h * k1[i] - dy;
-        dense->r[0][i] = y[i];
-        dense->r[1][i] = dy;
-        dense->r[2][i] = bspl;
-        dense->r[3][i] = dy - h * kend[i] - bspl;
-        dense->r[4][i] = 0.0;
-    }
+    hermite(dense, t, h, y, ynew, k1, kend);
     return WISE_OK;
 }

@@ -195,31 +195,13 @@ wise_status wise_csv_parse(const char *text, size_t length, const char *source, 
 
 wise_status wise_csv_load(const char *path, wise_csv **out, wise_error_info *err)
 {
-    FILE *f;
     char *text;
     size_t n;
     wise_status st;
     if (!out) return WISE_E_NULL;
     *out = NULL;
     if (!path) return WISE_E_NULL;
-    f = fopen(path, "rb");
-    if (!f) return wisei_fail(err, WISE_E_IO, path, 0, "cannot open the file: %s", strerror(errno));
-    text = (char *)malloc(MAX_BYTES + 1);
-    if (!text) {
-        fclose(f);
-        return WISE_E_NOMEM;
-    }
-    n = fread(text, 1, MAX_BYTES + 1, f);
-    if (ferror(f)) {
-        free(text);
-        fclose(f);
-        return wisei_fail(err, WISE_E_IO, path, 0, "cannot read the file");
-    }
-    fclose(f);
-    if (n > MAX_BYTES) {
-        free(text);
-        return wisei_fail(err, WISE_E_LIMIT, path, 0, "the file is larger than %u bytes", MAX_BYTES);
-    }
+    if ((st = wisei_read_file(path, MAX_BYTES, &text, &n, err)) != WISE_OK) return st;
     st = wise_csv_parse(text, n, path, out, err);
     free(text);
     return st;

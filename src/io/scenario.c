@@ -389,27 +389,18 @@ wise_status wise_scenario_parse(const char *text, size_t len, const char *source
 
 wise_status wise_scenario_load(const char *path, wise_scenario **out, wise_error_info *err)
 {
-    FILE *f;
     char *buf;
-    size_t n;
+    size_t n, k;
     wise_status st;
     const char *base;
     if (!out) return WISE_E_NULL;
     *out = NULL;
     if (!path) return WISE_E_NULL;
-    f = fopen(path, "rb");
-    if (!f) return wisei_fail(err, WISE_E_IO, path, 0, "cannot open the file: %s", strerror(errno));
-    buf = (char *)malloc(MAX_BYTES + 1);
-    if (!buf) { fclose(f); return WISE_E_NOMEM; }
-    n = fread(buf, 1, MAX_BYTES + 1, f);
-    if (ferror(f)) { fclose(f); free(buf); return wisei_fail(err, WISE_E_IO, path, 0, "cannot read the file"); }
-    fclose(f);
-    if (n > MAX_BYTES) { free(buf); return wisei_fail(err, WISE_E_LIMIT, path, 0, "larger than %d bytes", MAX_BYTES); }
+    if ((st = wisei_read_file(path, MAX_BYTES, &buf, &n, err)) != WISE_OK) return st;
     st = wise_scenario_parse(buf, n, path, out, err);
     free(buf);
     if (st == WISE_OK && strcmp((*out)->name, "scenario") == 0) {
         /* unnamed: the file's stem */
-        size_t k;
         base = strrchr(path, '/');
         base = base ? base + 1 : path;
         for (k = 0; base[k] && base[k] != '.' && k + 1 < sizeof (*out)->name; k++) (*out)->name[k] = base[k];

@@ -1,4 +1,5 @@
 /* Access to the compiled-in data. */
+#include <math.h>
 #include <string.h>
 #include "data.h"
 
@@ -25,4 +26,11 @@ wise_status wisei_data_record(const char *file, const char *name, double *out)
             return WISE_OK;
         }
     return WISE_E_ARGUMENT;
+}
+
+double wisei_data_value(const char *file, const char *name)
+{
+    double v = NAN;
+    wisei_data_record(file, name, &v);
+    return v;
 }

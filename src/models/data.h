@@ -30,6 +30,10 @@ wise_status wisei_data_table(const char *name, wise_table **out);
 /* A compiled-in record value (SI). */
 wise_status wisei_data_record(const char *file, const char *name, double *out);
 
+/* The same, NaN when missing: for the factory's names, which the build guarantees (the tests
+ * read every one), so that a typo shows up as a NaN refused by the constructors. */
+double wisei_data_value(const char *file, const char *name);
+
 /* The floating CG height of the WiSE-8 at its design mass (wise8_hydro.c). */
 wise_status wisei_wise8_float_height(double *out);
 

@@ -17,13 +17,7 @@ wise_status wise_wise8_value(const char *file, const char *name, double *out)
     return wisei_data_record(file, name, out);
 }
 
-/* Records that the factory needs; the build guarantees them (tests check every name). */
-static double rec(const char *file, const char *name)
-{
-    double v = NAN;
-    wisei_data_record(file, name, &v);
-    return v;
-}
+#define rec wisei_data_value
 
 wise_status wise_wise8_craft_def(wise_craft_def *out)
 {

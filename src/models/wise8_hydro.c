@@ -5,12 +5,7 @@
 #include "core/internal.h"
 #include "data.h"
 
-static double rec(const char *file, const char *name)
-{
-    double v = NAN;
-    wisei_data_record(file, name, &v);
-    return v;
-}
+#define rec wisei_data_value
 
 wise_status wise_wise8_hull_def(wise_stepped_hull_def *out)
 {
