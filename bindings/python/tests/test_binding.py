@@ -150,6 +150,47 @@ class TestModels(unittest.TestCase):
         self.assertIsInstance(e.exception.__cause__, RuntimeError)
 
 
+class TestData(unittest.TestCase):
+    def test_tables(self):
+        cl = wise.Table.wise8("aero_cl")
+        self.assertEqual(cl.shape, (10, 4))
+        self.assertAlmostEqual(cl(wise.deg(4), 1.0), 1.364, places=12)
+        t = wise.Table.grid([0, 2], [0, 1, 3], [[0, 1, 3], [2, 5, 9]], "extrapolate", "clamp")
+        self.assertAlmostEqual(t(1.0, 0.5), 2.0, places=12)
+        self.assertAlmostEqual(t(4.0, 1.0), 9.0, places=12)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "t.csv")
+            with open(path, "w") as f:
+                f.write("#! kind: columns\n#! edge: clamp\nV [m/s],T [N]\n0,100\n10,50\n10,40\n")
+            with self.assertRaises(wise.WiseError) as e:
+                wise.Table.load_csv(path, 1)
+            self.assertIn("t.csv:6", str(e.exception))
+        self.assertAlmostEqual(wise.wise8_value("propulsion", "lT"), 1.5)
+        self.assertAlmostEqual(wise.isa(0.0)["density"], 1.225, places=3)
+
+    def test_hull_and_planing(self):
+        box = wise.Hull.mesh([(-1, -0.5, 1), (1, -0.5, 1), (1, 0.5, 1), (-1, 0.5, 1),
+                              (-1, -0.5, 0), (1, -0.5, 0), (1, 0.5, 0), (-1, 0.5, 0)],
+                             [(0, 1, 2), (0, 2, 3), (4, 6, 5), (4, 7, 6), (0, 5, 1), (0, 4, 5),
+                              (1, 6, 2), (1, 5, 6), (2, 7, 3), (2, 6, 7), (3, 4, 0), (3, 7, 4)])
+        self.assertAlmostEqual(box.volume, 2.0, places=12)
+        im = box.immersion((0.0, 0.0, -0.75))
+        self.assertAlmostEqual(im["volume"], 2 * 1 * 0.25, places=12)
+        h = wise.Hull.wise8()
+        alt, theta = h.float(3200.0)
+        self.assertAlmostEqual(alt, wise.Craft.wise8().definition.float_height, places=9)
+        self.assertLess(abs(theta), wise.deg(0.5))
+        self.assertAlmostEqual(wise.schoenherr_cf(1e7), 2.934e-3, places=6)
+        r = wise.planing_equilibrium(60000, 29, 14, wise.deg(10), 67.5, 32.2, 1e-5, 1.94, 2.0)
+        self.assertAlmostEqual(wise.to_deg(r["trim"]), 2.23, delta=0.03 * 2.23)
+        self.assertAlmostEqual(r["drag"], 9010, delta=0.03 * 9010)
+        m = h.hydro_model()
+        f, mom, _ = m.eval(wise.condition(euler=(0.0, theta, 0.0), height=0.0, altitude=alt, mass=3200.0))
+        # at the float equilibrium the buoyancy carries the weight, through the CG
+        self.assertAlmostEqual(-f[2] * math.cos(theta) + f[0] * math.sin(theta), 3200 * G0, delta=1e-3)
+        self.assertAlmostEqual(mom[1], 0.0, delta=1e-3)
+
+
 class TestFlight(unittest.TestCase):
     @classmethod
     def setUpClass(cls):

@@ -15,6 +15,7 @@ where 'make install' put it, then the project's build folder, then the system's 
 from . import _lib
 from .core import Craft, State, WiseError, deg, to_deg, version, SLOTS
 from .models import PythonModel, BuiltinModel, condition
+from .data import Table, Hull, isa, wise8_value, schoenherr_cf, planing_equilibrium
 from .flight import (trim, linearize, eigenvalues, modes, Schedule, Pilot, History, run, Scenario,
                      LINEAR_STATE, LINEAR_INPUT)
 
@@ -28,4 +29,5 @@ if _major != _lib.WISE_VERSION_MAJOR:
 __version__ = version()
 __all__ = ["Craft", "State", "WiseError", "deg", "to_deg", "version", "SLOTS", "PythonModel", "BuiltinModel",
            "condition", "trim", "linearize", "eigenvalues", "modes", "Schedule", "Pilot", "History", "run",
-           "Scenario", "LINEAR_STATE", "LINEAR_INPUT", "library_path"]
+           "Scenario", "LINEAR_STATE", "LINEAR_INPUT", "library_path", "Table", "Hull", "isa", "wise8_value",
+           "schoenherr_cf", "planing_equilibrium"]

@@ -308,3 +308,56 @@ _proto("wise_scenario_name", c_char_p, c_void_p)
 _proto("wise_scenario_title", c_char_p, c_void_p)
 _proto("wise_scenario_run", c_int, c_void_p, c_char_p, c_int, P(Sink), P(Summary))
 _proto("wise_isa", c_int, c_double, P(Air))
+
+
+class Immersion(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("volume", c_double), ("buoyancy_centre", Vec3), ("waterplane_area", c_double),
+                ("waterplane_x", c_double), ("waterplane_y", c_double), ("waterplane_xx", c_double),
+                ("waterplane_yy", c_double), ("waterplane_xy", c_double), ("wetted_area", c_double * 5),
+                ("wetted_centre", Vec3 * 5), ("wetted_length", c_double * 5), ("wetted_x_min", c_double),
+                ("wetted_x_max", c_double)]
+
+
+class SteppedHullDef(ctypes.Structure):
+    _fields_ = [("size", c_size_t)] + [(n, c_double) for n in (
+        "beam", "deadrise", "step_x", "keel_z", "step_height", "forebody_angle", "run_length", "bow_angle",
+        "bow_length", "bow_beam", "afterbody_angle", "afterbody_length", "deck_z", "float_y", "float_x",
+        "float_length", "float_width", "float_height", "float_bottom_z")]
+
+
+class PlaningCase(ctypes.Structure):
+    _fields_ = [("size", c_size_t)] + [(n, c_double) for n in (
+        "displacement", "lcg", "beam", "deadrise", "speed", "g", "nu", "rho_lift", "rho_drag", "dcf")]
+
+
+class PlaningResult(ctypes.Structure):
+    _fields_ = [("size", c_size_t)] + [(n, c_double) for n in (
+        "cv", "clbeta", "cl0", "lambda_", "trim", "vm", "re", "cf", "df", "drag")]
+
+
+_proto("wise_table_create_1d", c_int, P(c_double), c_size_t, P(c_double), c_int, P(c_void_p))
+_proto("wise_table_create_2d", c_int, P(c_double), c_size_t, P(c_double), c_size_t, P(c_double), c_int, c_int,
+       P(c_void_p))
+_proto("wise_table_destroy", None, c_void_p)
+_proto("wise_table_eval", c_int, c_void_p, c_double, c_double, P(c_double))
+_proto("wise_table_shape", c_int, c_void_p, P(c_size_t), P(c_size_t))
+_proto("wise_table_load_csv", c_int, c_char_p, c_size_t, P(c_void_p), P(ErrorInfo))
+_proto("wise_wise8_table", c_int, c_char_p, P(c_void_p))
+_proto("wise_wise8_value", c_int, c_char_p, c_char_p, P(c_double))
+_proto("wise_unit_scale", c_int, c_char_p, P(c_double))
+_proto("wise_immersion_default", Immersion)
+_proto("wise_hull_destroy", None, c_void_p)
+_proto("wise_hull_volume", c_int, c_void_p, P(c_double), P(Vec3))
+_proto("wise_hull_immersion", c_int, c_void_p, Vec3, P(Mat3), P(Immersion))
+_proto("wise_hull_float", c_int, c_void_p, c_double, c_double, P(c_double), P(c_double))
+_proto("wise_hull_create_mesh", c_int, P(c_double), c_size_t, P(c_int), P(c_int), c_size_t, P(c_void_p))
+_proto("wise_stepped_hull_def_default", SteppedHullDef)
+_proto("wise_hull_create_stepped", c_int, P(SteppedHullDef), P(c_void_p))
+_proto("wise_wise8_hull", c_int, P(c_void_p))
+_proto("wise_wise8_hull_def", c_int, P(SteppedHullDef))
+_proto("wise_model_hydro_hull", c_int, c_void_p, c_int, c_void_p, P(Model))
+_proto("wise_dcm_from_euler", c_int, Euler, P(Mat3))
+_proto("wise_schoenherr_cf", c_int, c_double, P(c_double))
+_proto("wise_planing_case_default", PlaningCase)
+_proto("wise_planing_result_default", PlaningResult)
+_proto("wise_planing_equilibrium", c_int, P(PlaningCase), P(PlaningResult))

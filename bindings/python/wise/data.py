@@ -1,0 +1,180 @@
+"""Tables and CSV files, the atmosphere, hulls and their immersion, and the planing formulas."""
+import ctypes
+
+from . import _lib as L
+from .core import WiseError, check
+from .models import BuiltinModel
+
+EDGES = {"clamp": 0, "extrapolate": 1}
+
+
+class Table:
+    """A 1-D or 2-D lookup table (linear, explicit edges): Table.load_csv(path),
+    Table.grid(x, y, values, 'extrapolate', 'clamp'), Table.wise8('aero_cl'); table(x, y)."""
+
+    def __init__(self, handle):
+        self._h = handle
+
+    @classmethod
+    def line(cls, x, v, edge="clamp"):
+        h = ctypes.c_void_p()
+        n = len(x)
+        check(L.lib.wise_table_create_1d((ctypes.c_double * n)(*x), n, (ctypes.c_double * n)(*v), EDGES[edge],
+                                         ctypes.byref(h)), "table")
+        return cls(h)
+
+    @classmethod
+    def grid(cls, x, y, values, edge_x="clamp", edge_y="clamp"):
+        """values[i][j] at (x[i], y[j])."""
+        h = ctypes.c_void_p()
+        flat = [float(v) for row in values for v in row]
+        check(L.lib.wise_table_create_2d((ctypes.c_double * len(x))(*x), len(x), (ctypes.c_double * len(y))(*y),
+                                         len(y), (ctypes.c_double * len(flat))(*flat), EDGES[edge_x], EDGES[edge_y],
+                                         ctypes.byref(h)), "table")
+        return cls(h)
+
+    @classmethod
+    def load_csv(cls, path, column=0):
+        """A table from a CSV file in the library's dialect (a grid, or one value column of a
+        columns file), converted to SI."""
+        h = ctypes.c_void_p()
+        err = L.sized(L.ErrorInfo)
+        st = L.lib.wise_table_load_csv(path.encode(), column, ctypes.byref(h), ctypes.byref(err))
+        if st != 0:
+            where = err.source.decode() + (":%d" % err.line if err.line else "")
+            raise WiseError(st, "%s: %s" % (where, err.message.decode()))
+        return cls(h)
+
+    @classmethod
+    def wise8(cls, name):
+        """A compiled-in WiSE-8 table: 'aero_cl', 'aero_cd', 'aero_cm', 'thrust_esdu',
+        'power_fuel:fuel', 'hydro_volume', ..."""
+        h = ctypes.c_void_p()
+        check(L.lib.wise_wise8_table(name.encode(), ctypes.byref(h)), "table '%s'" % name)
+        return cls(h)
+
+    def __call__(self, x, y=0.0):
+        out = ctypes.c_double()
+        check(L.lib.wise_table_eval(self._h, x, y, ctypes.byref(out)), "table")
+        return out.value
+
+    @property
+    def shape(self):
+        nx, ny = ctypes.c_size_t(), ctypes.c_size_t()
+        check(L.lib.wise_table_shape(self._h, ctypes.byref(nx), ctypes.byref(ny)))
+        return nx.value, ny.value
+
+    def __del__(self):
+        if getattr(self, "_h", None):
+            L.lib.wise_table_destroy(self._h)
+            self._h = None
+
+
+def wise8_value(file, name):
+    """A compiled-in WiSE-8 constant in SI: wise8_value('propulsion', 'lT')."""
+    v = ctypes.c_double()
+    check(L.lib.wise_wise8_value(file.encode(), name.encode(), ctypes.byref(v)), "%s:%s" % (file, name))
+    return v.value
+
+
+def isa(altitude):
+    """The ISA troposphere at an altitude (m): temperature K, pressure Pa, density kg/m^3, speed
+    of sound m/s."""
+    a = L.Air()
+    check(L.lib.wise_isa(altitude, ctypes.byref(a)), "isa")
+    return {"temperature": a.temperature, "pressure": a.pressure, "density": a.density,
+            "sound_speed": a.sound_speed}
+
+
+class Hull:
+    """A hull mesh: Hull.wise8(), Hull.stepped(beam=..., ...), Hull.mesh(vertices, triangles)."""
+
+    def __init__(self, handle):
+        self._h = handle
+
+    @classmethod
+    def wise8(cls):
+        h = ctypes.c_void_p()
+        check(L.lib.wise_wise8_hull(ctypes.byref(h)), "hull")
+        return cls(h)
+
+    @classmethod
+    def stepped(cls, **fields):
+        """A stepped hull from the fields of wise_stepped_hull_def (m, rad), the rest default."""
+        d = L.lib.wise_stepped_hull_def_default()
+        for k, v in fields.items():
+            if not hasattr(d, k) or k == "size":
+                raise ValueError("no hull field '%s'" % k)
+            setattr(d, k, v)
+        h = ctypes.c_void_p()
+        check(L.lib.wise_hull_create_stepped(ctypes.byref(d), ctypes.byref(h)), "hull")
+        return cls(h)
+
+    @classmethod
+    def mesh(cls, vertices, triangles, surfaces=None):
+        """A closed, outward triangle mesh: vertices [(x, y, z)...] in body axes, triangles
+        [(i, j, k)...], surfaces a list of WISE_SURFACE_* numbers or None."""
+        flat_v = [float(c) for v in vertices for c in v]
+        flat_t = [int(i) for t in triangles for i in t]
+        s = (ctypes.c_int * len(triangles))(*surfaces) if surfaces is not None else None
+        h = ctypes.c_void_p()
+        check(L.lib.wise_hull_create_mesh((ctypes.c_double * len(flat_v))(*flat_v), len(vertices),
+                                          (ctypes.c_int * len(flat_t))(*flat_t), s, len(triangles),
+                                          ctypes.byref(h)), "hull")
+        return cls(h)
+
+    def __del__(self):
+        if getattr(self, "_h", None):
+            L.lib.wise_hull_destroy(self._h)
+            self._h = None
+
+    @property
+    def volume(self):
+        v = ctypes.c_double()
+        check(L.lib.wise_hull_volume(self._h, ctypes.byref(v), None))
+        return v.value
+
+    def immersion(self, pos_ned, euler=(0.0, 0.0, 0.0)):
+        """What is under water with the CG at pos_ned (m) and attitude euler (rad): a dict."""
+        c = L.Mat3()
+        check(L.lib.wise_dcm_from_euler(L.Euler(*euler), ctypes.byref(c)))
+        im = L.lib.wise_immersion_default()
+        check(L.lib.wise_hull_immersion(self._h, L.Vec3(*pos_ned), ctypes.byref(c), ctypes.byref(im)), "immersion")
+        return {"volume": im.volume, "buoyancy_centre": tuple(im.buoyancy_centre),
+                "waterplane_area": im.waterplane_area, "waterplane_xx": im.waterplane_xx,
+                "waterplane_yy": im.waterplane_yy, "wetted_area": list(im.wetted_area),
+                "wetted_length": list(im.wetted_length)}
+
+    def float(self, mass, water_density=1000.0):
+        """(CG altitude m, pitch rad) of the floating equilibrium at rest."""
+        a, t = ctypes.c_double(), ctypes.c_double()
+        check(L.lib.wise_hull_float(self._h, mass, water_density, ctypes.byref(a), ctypes.byref(t)), "float")
+        return a.value, t.value
+
+    def hydro_model(self):
+        """The hull hydrodynamics model of this hull (it keeps the hull alive), for a craft slot or
+        to query alone."""
+        t = L.Model()
+        check(L.lib.wise_model_hydro_hull(self._h, 0, None, ctypes.byref(t)), "hydro")
+        m = BuiltinModel(t)
+        m._hull = self
+        return m
+
+
+def schoenherr_cf(reynolds):
+    """The Schoenherr friction coefficient at a Reynolds number (thesis eq. B-12)."""
+    cf = ctypes.c_double()
+    check(L.lib.wise_schoenherr_cf(reynolds, ctypes.byref(cf)), "schoenherr")
+    return cf.value
+
+
+def planing_equilibrium(displacement, lcg, beam, deadrise, speed, g, nu, rho_lift, rho_drag=None, dcf=0.0004):
+    """Savitsky's simple case (any consistent units; deadrise in rad): a dict of Cv, CLbeta, CL0,
+    lambda, trim (rad), Vm, Re, Cf, Df, drag."""
+    c = L.lib.wise_planing_case_default()
+    c.displacement, c.lcg, c.beam, c.deadrise, c.speed, c.g, c.nu = displacement, lcg, beam, deadrise, speed, g, nu
+    c.rho_lift, c.rho_drag, c.dcf = rho_lift, rho_lift if rho_drag is None else rho_drag, dcf
+    r = L.lib.wise_planing_result_default()
+    check(L.lib.wise_planing_equilibrium(ctypes.byref(c), ctypes.byref(r)), "planing")
+    return {"cv": r.cv, "clbeta": r.clbeta, "cl0": r.cl0, "lambda": r.lambda_, "trim": r.trim, "vm": r.vm,
+            "re": r.re, "cf": r.cf, "df": r.df, "drag": r.drag}
