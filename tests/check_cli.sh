@@ -42,5 +42,11 @@ expect 2 "exists; not replacing it" "$wise" run "$dir/mine.scn" --out "$dir/out.
 if [ "$(cat "$dir/out.csv")" != "keep me" ]; then echo "check-cli: an existing output file was changed"; fails=$((fails + 1)); fi
 expect 0 "time history: $dir/out.csv" "$wise" run "$dir/mine.scn" --out "$dir/out.csv" --force
 if ! head -1 "$dir/out.csv" | grep -q "time \[s\]"; then echo "check-cli: --force did not write the history"; fails=$((fails + 1)); fi
+echo "keep me too" > "$dir/out.x3d"
+expect 2 "out.x3d (or $dir/out.x3d.part) exists" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d"
+if [ "$(cat "$dir/out.x3d")" != "keep me too" ]; then echo "check-cli: an existing replay file was changed"; fails=$((fails + 1)); fi
+expect 2 "name the same file" "$wise" run "$dir/mine.scn" --out "$dir/same" --x3d "$dir/same"
+expect 0 "3-D replay: $dir/out.x3d" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d" --force
+if ! grep -q "<OrientationInterpolator DEF='attitude'" "$dir/out.x3d"; then echo "check-cli: --x3d did not write the scene"; fails=$((fails + 1)); fi
 [ "$fails" -eq 0 ] || exit 1
-echo "check-cli: 24 command lines behave as documented"
+echo "check-cli: 27 command lines behave as documented"

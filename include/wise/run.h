@@ -203,8 +203,8 @@ WISE_API wise_status wise_record_state(const wise_craft *craft, const wise_state
 
 /* A sink that writes CSV to path: a header naming each column with its unit, one row per
  * record. It refuses to replace an existing file unless overwrite is nonzero, and writes to a
- * temporary file renamed into place when closed, so an interrupted run leaves no half file.
- * Errors: WISE_E_NULL, WISE_E_EXISTS, WISE_E_IO, WISE_E_NOMEM. */
+ * temporary FILE.part renamed into place when closed, so an interrupted run leaves no half file.
+ * Errors: WISE_E_NULL, WISE_E_EXISTS (the file, or FILE.part, exists), WISE_E_IO, WISE_E_NOMEM. */
 WISE_API wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out);
 
 /* Closes a sink (its close callback) and clears it. NULL is a no-op. */

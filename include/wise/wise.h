@@ -28,5 +28,6 @@
 #include "trim.h"
 #include "run.h"
 #include "scenario.h"
+#include "scene.h"
 
 #endif /* WISE_WISE_H */

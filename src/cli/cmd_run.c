@@ -5,7 +5,7 @@
 #include "cli.h"
 
 static const char run_help[] =
-    "usage: wise run CASE|FILE [--out FILE.csv] [--force]\n"
+    "usage: wise run CASE|FILE [--out FILE.csv] [--x3d FILE.x3d] [--force]\n"
     "\n"
     "Flies a scenario and prints its summary as 'label: value unit' lines. CASE is one of the\n"
     "thesis' flights shipped with the library:\n"
@@ -18,7 +18,10 @@ static const char run_help[] =
     "\n"
     "  --out FILE.csv   write the time history there (every signal, one column each, units in\n"
     "                   the header); an existing file is kept unless --force is given\n"
-    "  --force          replace FILE.csv if it exists\n";
+    "  --x3d FILE.x3d   write a 3-D replay of the flight there: the craft over the water with\n"
+    "                   the thesis' observers as viewpoints (cockpit, behind, right, right-front,\n"
+    "                   left-front); open it in any X3D viewer (view3dscene, X_ITE)\n"
+    "  --force          replace FILE.csv or FILE.x3d if it exists\n";
 
 static void print_line(const wise_summary_line *l)
 {
@@ -39,9 +42,11 @@ static int is_builtin(const char *name)
 
 int cmd_run(int argc, char **argv)
 {
-    cli_option o[] = {{"out", 1, NULL}, {"force", 0, NULL}, {"help", 0, NULL}};
+    cli_option o[] = {{"out", 1, NULL}, {"x3d", 1, NULL}, {"force", 0, NULL}, {"help", 0, NULL}};
     const int n = (int)(sizeof o / sizeof o[0]);
-    const char *pos[1], *out;
+    const char *pos[1], *out, *x3d;
+    int force;
+    wise_sink replay = wise_sink_default();
     int npos;
     size_t i;
     wise_scenario *sc = NULL;
@@ -58,6 +63,12 @@ int cmd_run(int argc, char **argv)
         return 2;
     }
     out = cli_get(o, n, "out");
+    x3d = cli_get(o, n, "x3d");
+    force = cli_get(o, n, "force") != NULL;
+    if (out && x3d && strcmp(out, x3d) == 0) {
+        fprintf(stderr, "wise run: --out and --x3d name the same file\n");
+        return 2;
+    }
     if (is_builtin(pos[0])) {
         st = wise_scenario_builtin(pos[0], &sc);
     } else {
@@ -74,9 +85,16 @@ int cmd_run(int argc, char **argv)
         else fprintf(stderr, "wise run: %s: %s\n", pos[0], wise_status_str(st));
         return 2;
     }
-    st = wise_scenario_run(sc, out, cli_get(o, n, "force") != NULL, NULL, &sum);
+    if (x3d && (st = wise_sink_x3d(x3d, force, &replay)) != WISE_OK) {
+        if (st == WISE_E_EXISTS) fprintf(stderr, "wise run: %s (or %s.part) exists; not replacing it (add --force to)\n", x3d, x3d);
+        else fprintf(stderr, "wise run: %s: %s\n", x3d, wise_status_str(st));
+        wise_scenario_destroy(sc);
+        return 2;
+    }
+    st = wise_scenario_run(sc, out, force, x3d ? &replay : NULL, &sum);
+    wise_sink_close(&replay);
     if (st == WISE_E_EXISTS) {
-        fprintf(stderr, "wise run: %s exists; not replacing it (add --force to)\n", out);
+        fprintf(stderr, "wise run: %s (or %s.part) exists; not replacing it (add --force to)\n", out, out);
         wise_scenario_destroy(sc);
         return 2;
     }
@@ -88,6 +106,7 @@ int cmd_run(int argc, char **argv)
     printf("%s: %s\n", wise_scenario_name(sc), wise_scenario_title(sc));
     for (i = 0; i < sum.count; i++) print_line(&sum.line[i]);
     if (out) printf("time history: %s\n", out);
+    if (x3d) printf("3-D replay: %s\n", x3d);
     if (sum.run_status != WISE_OK) {
         fprintf(stderr, "wise run: the flight stopped at %.3f s: %s\n", sum.t_end, wise_status_str(sum.run_status));
         wise_scenario_destroy(sc);

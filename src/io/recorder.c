@@ -163,10 +163,13 @@ wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out)
     memcpy(s->path, path, n + 1);
     memcpy(s->tmp, path, n);
     memcpy(s->tmp + n, ".part", 6);
-    s->f = fopen(s->tmp, "w");
+    /* "x": a FILE.part of the user's (or of a run still writing) is never clobbered */
+    s->f = fopen(s->tmp, "wx");
     if (!s->f) {
+        wise_status st = (probe = fopen(s->tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;
+        if (probe) fclose(probe);
         csv_close(s);
-        return WISE_E_IO;
+        return st;
     }
     write_header(s->f);
     *out = wise_sink_default();

@@ -265,6 +265,15 @@ class TestFlight(unittest.TestCase):
             self.assertEqual(e.exception.name, "WISE_E_EXISTS")
             with open(out) as f:
                 self.assertEqual(f.read(), "mine\n")
+            replay = os.path.join(d, "cruise.x3d")
+            _, hist = wise.Scenario("cruise").run(x3d=replay)
+            import xml.etree.ElementTree as ET
+            scene = ET.parse(replay).getroot().find("Scene")
+            path = [n for n in scene.iter("PositionInterpolator")][0]
+            self.assertEqual(len(path.get("key").split()), len(hist))
+            with self.assertRaises(wise.WiseError) as e:
+                wise.Scenario("cruise").run(x3d=replay)
+            self.assertEqual(e.exception.name, "WISE_E_EXISTS")
 
 
 class TestPlots(unittest.TestCase):

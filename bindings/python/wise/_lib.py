@@ -306,6 +306,8 @@ _proto("wise_scenario_builtin_name", c_char_p, c_size_t)
 _proto("wise_scenario_destroy", None, c_void_p)
 _proto("wise_scenario_name", c_char_p, c_void_p)
 _proto("wise_scenario_title", c_char_p, c_void_p)
+_proto("wise_sink_x3d", c_int, c_char_p, c_int, P(Sink))
+_proto("wise_sink_close", None, P(Sink))
 _proto("wise_scenario_run", c_int, c_void_p, c_char_p, c_int, P(Sink), P(Summary))
 _proto("wise_isa", c_int, c_double, P(Air))
 

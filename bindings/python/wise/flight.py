@@ -144,13 +144,14 @@ class History:
         return {k: numpy.asarray(v) for k, v in self.columns.items()}
 
 
-def _history_sink(history):
+def _history_sink(history, also=None):
+    """A sink filling history, handing each record on to the library sink also (when given)."""
     def write(ctx, rec):
         try:
             history._add(rec.contents)
-            return 0
         except Exception:
             return -10
+        return also.write(also.ctx, rec) if also is not None else 0
     cb = L.WRITE_FN(write)
     s = L.Sink()
     s.size = ctypes.sizeof(L.Sink)
@@ -158,10 +159,20 @@ def _history_sink(history):
     return s, cb
 
 
+def _replay(path, overwrite):
+    """The library's X3D replay sink for path, or None."""
+    if path is None:
+        return None
+    s = L.sized(L.Sink)
+    check(L.lib.wise_sink_x3d(path.encode(), 1 if overwrite else 0, ctypes.byref(s)), "3-D replay " + path)
+    return s
+
+
 def run(craft, state, t_end, schedule=None, pilot=None, events=(), integrator="rk4", dt=1e-3, rtol=1e-8,
-        atol=1e-9, output_rate=20.0):
+        atol=1e-9, output_rate=20.0, x3d=None, overwrite=False):
     """Flies state forward to t_end; returns (History, run result dict). events: a list of
-    (name, height, direction 'up'|'down'|'either', stop)."""
+    (name, height, direction 'up'|'down'|'either', stop). x3d: a path for a 3-D replay of the
+    run (an existing file is kept unless overwrite)."""
     d = L.lib.wise_run_def_default()
     d.t_end, d.integrator, d.dt, d.rtol, d.atol = t_end, {"rk4": 0, "rk45": 1}[integrator], dt, rtol, atol
     d.schedule = schedule._h if schedule else None
@@ -176,11 +187,14 @@ def run(craft, state, t_end, schedule=None, pilot=None, events=(), integrator="r
     d.events = evs if events else None
     d.nevents = len(events)
     hist = History()
-    sink, cb = _history_sink(hist)
+    replay = _replay(x3d, overwrite)
+    sink, cb = _history_sink(hist, replay)
     d.sink = ctypes.pointer(sink)
     d.output_rate = output_rate
     r = L.lib.wise_run_result_default()
     st = L.lib.wise_run(craft._h, state._h, ctypes.byref(d), ctypes.byref(r))
+    if replay is not None:
+        L.lib.wise_sink_close(ctypes.byref(replay))
     del cb
     if st != 0:
         _raise_with_model_error(craft, st, "run")
@@ -225,13 +239,17 @@ class Scenario:
     def title(self):
         return L.lib.wise_scenario_title(self._h).decode()
 
-    def run(self, csv=None, overwrite=False):
-        """Flies it: (summary dict label -> (value, unit), History)."""
+    def run(self, csv=None, overwrite=False, x3d=None):
+        """Flies it: (summary dict label -> (value, unit), History). csv, x3d: paths for the time
+        history and a 3-D replay (existing files are kept unless overwrite)."""
         hist = History()
-        sink, cb = _history_sink(hist)
+        replay = _replay(x3d, overwrite)
+        sink, cb = _history_sink(hist, replay)
         s = L.sized(L.Summary)
         st = L.lib.wise_scenario_run(self._h, csv.encode() if csv else None, 1 if overwrite else 0,
                                      ctypes.byref(sink), ctypes.byref(s))
+        if replay is not None:
+            L.lib.wise_sink_close(ctypes.byref(replay))
         del cb
         check(st, "scenario " + self.name)
         summary = {s.line[i].label.decode(): (s.line[i].value, s.line[i].unit.decode()) for i in range(s.count)}

@@ -1,0 +1,199 @@
+/* The X3D replay: keyframes from the records, the craft's shape and the thesis' observers. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "wise/scene.h"
+#include "core/rotation.h"
+#include "core/vec.h"
+
+#define MAX_KEYS 200000
+
+typedef struct key {
+    double t;
+    wise_vec3 pos;  /* NED */
+    wise_euler e;
+} key;
+
+typedef struct x3d {
+    char *path, *tmp;
+    FILE *f;        /* FILE.part, held from the start so that nothing else takes the name */
+    key *k;
+    size_t n, cap;
+} x3d;
+
+/* eq. 3-1: local horizon (north, east, down) -> X3D (x north, y up, z east); body axes map the
+ * same way onto the shape's own frame (x forward, y up, z right). */
+static wise_vec3 to_x3d(wise_vec3 v) { return v3(v.x, -v.z, v.y); }
+
+/* The X3D rotation (axis, angle) of the craft: R = M C^T M^T with M the map above. */
+static void axis_angle(const wise_euler *e, double out[4])
+{
+    wise_mat3 C, R;
+    static const int map[3] = {0, 2, 1};     /* x3d row i takes NED row map[i] ... */
+    static const double sign[3] = {1, -1, 1}; /* ... with this sign */
+    double tr, angle, x, y, z, s;
+    int i, j;
+    wisei_dcm_from_euler(e, &C);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) R.m[i][j] = sign[i] * sign[j] * C.m[map[j]][map[i]];
+    tr = R.m[0][0] + R.m[1][1] + R.m[2][2];
+    angle = acos(fmax(-1.0, fmin(1.0, 0.5 * (tr - 1.0))));
+    x = R.m[2][1] - R.m[1][2];
+    y = R.m[0][2] - R.m[2][0];
+    z = R.m[1][0] - R.m[0][1];
+    s = sqrt(x * x + y * y + z * z);
+    if (s < 1e-9) {
+        /* no rotation, or half a turn: take the axis from the diagonal */
+        if (angle < 1e-6) { x = 0; y = 1; z = 0; }
+        else {
+            x = sqrt(fmax(0.0, 0.5 * (R.m[0][0] + 1)));
+            y = sqrt(fmax(0.0, 0.5 * (R.m[1][1] + 1)));
+            z = sqrt(fmax(0.0, 0.5 * (R.m[2][2] + 1)));
+            if (R.m[0][1] < 0) y = -y;
+            if (R.m[0][2] < 0) z = -z;
+        }
+        s = sqrt(x * x + y * y + z * z);
+    }
+    out[0] = x / s; out[1] = y / s; out[2] = z / s; out[3] = angle;
+}
+
+static wise_status x3d_write(void *ctx, const wise_record *r)
+{
+    x3d *s = (x3d *)ctx;
+    if (s->n == s->cap) {
+        size_t cap = s->cap ? 2 * s->cap : 1024;
+        key *k;
+        if (s->n >= MAX_KEYS) return WISE_E_LIMIT;
+        if (cap > MAX_KEYS) cap = MAX_KEYS;
+        k = (key *)realloc(s->k, cap * sizeof *k);
+        if (!k) return WISE_E_NOMEM;
+        s->k = k;
+        s->cap = cap;
+    }
+    s->k[s->n].t = r->time;
+    s->k[s->n].pos = r->pos_ned;
+    s->k[s->n].e = r->euler;
+    s->n++;
+    return WISE_OK;
+}
+
+/* A box in the craft's frame: centre in body axes (m), size along body x, y, z (m). */
+static void box(FILE *f, wise_vec3 c, wise_vec3 size, const char *colour)
+{
+    wise_vec3 p = to_x3d(c);
+    fprintf(f, "      <Transform translation='%.3f %.3f %.3f'><Shape><Appearance><Material diffuseColor='%s'/>"
+               "</Appearance><Box size='%.3f %.3f %.3f'/></Shape></Transform>\n",
+            p.x, p.y, p.z, colour, size.x, size.z, size.y);
+}
+
+static void viewpoint(FILE *f, const char *name, wise_vec3 body, double yaw)
+{
+    wise_vec3 p = to_x3d(body);
+    fprintf(f, "      <Viewpoint description='%s' position='%.2f %.2f %.2f' orientation='0 1 0 %.4f'/>\n", name, p.x, p.y,
+            p.z, yaw);
+}
+
+static void write_scene(FILE *f, const x3d *s)
+{
+    double t0 = s->k[0].t, T = s->k[s->n - 1].t - t0, cx = 0, cz = 0;
+    size_t i;
+    if (!(T > 0)) T = 1;
+    for (i = 0; i < s->n; i++) {
+        cx += s->k[i].pos.x / s->n;
+        cz += s->k[i].pos.y / s->n;
+    }
+    fprintf(f, "<?xml version='1.0' encoding='UTF-8'?>\n"
+               "<!DOCTYPE X3D PUBLIC 'ISO//Web3D//DTD X3D 3.3//EN' 'http://www.web3d.org/specifications/x3d-3.3.dtd'>\n"
+               "<X3D profile='Interchange' version='3.3'>\n  <head><meta name='generator' content='libwise %s'/></head>\n"
+               "  <Scene>\n    <Background skyColor='0.55 0.7 0.9'/>\n",
+            wise_version_string());
+    fprintf(f, "    <Transform translation='%.1f 0 %.1f'><Shape><Appearance><Material diffuseColor='0.1 0.3 0.5'/>"
+               "</Appearance><Box size='4000 0.02 4000'/></Shape></Transform>\n", cx, cz);
+    fprintf(f, "    <TimeSensor DEF='clock' cycleInterval='%.3f' loop='true'/>\n", T);
+    fprintf(f, "    <PositionInterpolator DEF='path' key='");
+    for (i = 0; i < s->n; i++) fprintf(f, "%s%.5f", i ? " " : "", (s->k[i].t - t0) / T);
+    fprintf(f, "' keyValue='");
+    for (i = 0; i < s->n; i++) {
+        wise_vec3 p = to_x3d(s->k[i].pos);
+        fprintf(f, "%s%.3f %.3f %.3f", i ? ", " : "", p.x, p.y, p.z);
+    }
+    fprintf(f, "'/>\n    <OrientationInterpolator DEF='attitude' key='");
+    for (i = 0; i < s->n; i++) fprintf(f, "%s%.5f", i ? " " : "", (s->k[i].t - t0) / T);
+    fprintf(f, "' keyValue='");
+    for (i = 0; i < s->n; i++) {
+        double a[4];
+        axis_angle(&s->k[i].e, a);
+        fprintf(f, "%s%.5f %.5f %.5f %.5f", i ? ", " : "", a[0], a[1], a[2], a[3]);
+    }
+    fprintf(f, "'/>\n    <Transform DEF='craft'>\n");
+    box(f, v3(1.0, 0, 0.6), v3(11.0, 2.0, 1.6), "0.9 0.9 0.85");     /* hull */
+    box(f, v3(-2.1, 0, 0.4), v3(6.35, 11.3, 0.3), "0.8 0.2 0.15");   /* wing: 17 % of c ahead of the CG */
+    box(f, v3(-0.5, 4.6, 0.7), v3(2.0, 0.5, 0.5), "0.3 0.3 0.3");    /* tip floats */
+    box(f, v3(-0.5, -4.6, 0.7), v3(2.0, 0.5, 0.5), "0.3 0.3 0.3");
+    box(f, v3(-5.0, 0, -1.6), v3(1.6, 0.2, 2.6), "0.8 0.2 0.15");    /* fin */
+    box(f, v3(-5.4, 0, -2.9), v3(1.4, 4.0, 0.15), "0.8 0.2 0.15");   /* tailplane */
+    viewpoint(f, "cockpit", v3(3.0, 0, -1.1), -1.5708);
+    viewpoint(f, "behind", v3(-35.0, 0, -8.0), -1.5708);
+    viewpoint(f, "right", v3(0, 40.0, -2.0), 0.0);
+    viewpoint(f, "right-front", v3(30.0, 30.0, -4.0), 0.7854);
+    viewpoint(f, "left-front", v3(30.0, -30.0, -4.0), 2.3562);
+    fprintf(f, "    </Transform>\n"
+               "    <ROUTE fromNode='clock' fromField='fraction_changed' toNode='path' toField='set_fraction'/>\n"
+               "    <ROUTE fromNode='clock' fromField='fraction_changed' toNode='attitude' toField='set_fraction'/>\n"
+               "    <ROUTE fromNode='path' fromField='value_changed' toNode='craft' toField='set_translation'/>\n"
+               "    <ROUTE fromNode='attitude' fromField='value_changed' toNode='craft' toField='set_rotation'/>\n"
+               "  </Scene>\n</X3D>\n");
+}
+
+static void x3d_close(void *ctx)
+{
+    x3d *s = (x3d *)ctx;
+    if (!s) return;
+    if (s->f) {
+        int bad = 1;
+        if (s->n >= 1) {
+            write_scene(s->f, s);
+            bad = ferror(s->f) != 0;
+        }
+        if (fclose(s->f) != 0 || bad || rename(s->tmp, s->path) != 0) remove(s->tmp);
+    }
+    free(s->k);
+    free(s->path);
+    free(s->tmp);
+    free(s);
+}
+
+wise_status wise_sink_x3d(const char *path, int overwrite, wise_sink *out)
+{
+    x3d *s;
+    FILE *probe;
+    size_t n;
+    if (!path || !out) return WISE_E_NULL;
+    if (!overwrite && (probe = fopen(path, "r")) != NULL) {
+        fclose(probe);
+        return WISE_E_EXISTS;
+    }
+    n = strlen(path);
+    s = (x3d *)calloc(1, sizeof *s);
+    if (!s || !(s->path = (char *)malloc(n + 1)) || !(s->tmp = (char *)malloc(n + 6))) {
+        if (s) free(s->path);
+        free(s);
+        return WISE_E_NOMEM;
+    }
+    memcpy(s->path, path, n + 1);
+    memcpy(s->tmp, path, n);
+    memcpy(s->tmp + n, ".part", 6);
+    s->f = fopen(s->tmp, "wx");
+    if (!s->f) {
+        wise_status st = (probe = fopen(s->tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;
+        if (probe) fclose(probe);
+        x3d_close(s);
+        return st;
+    }
+    *out = wise_sink_default();
+    out->ctx = s;
+    out->write = x3d_write;
+    out->close = x3d_close;
+    return WISE_OK;
+}
