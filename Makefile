@@ -76,7 +76,7 @@ $(BUILD)/obj/%.o: %.c
 	@$(if $(V),:,echo "  CC      $<")
 	$(Q)$(CC) $(LIB_CFLAGS) -MMD -MP -c $< -o $@
 
-$(DATAGEN): $(DATAGEN_SRC) $(wildcard src/io/*.h) include/wise/table.h include/wise/base.h
+$(DATAGEN): $(DATAGEN_SRC) $(wildcard src/io/*.h) src/core/sized.h include/wise/table.h include/wise/base.h
 	@mkdir -p $(@D)
 	@$(if $(V),:,echo "  HOSTCC  $@")
 	$(Q)$(HOSTCC) $(BASE_CFLAGS) -O1 $(DATAGEN_SRC) -o $@ -lm

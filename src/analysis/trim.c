@@ -6,6 +6,7 @@
 #include "core/rotation.h"
 #include "core/vec.h"
 #include "linalg.h"
+#include "core/sized.h"
 
 #define NMAX 8
 #define ALPHA_MIN (-8.0 * WISEI_DEG)
@@ -26,10 +27,7 @@ wise_trim_request wise_trim_request_default(void)
 
 wise_trim_result wise_trim_result_default(void)
 {
-    wise_trim_result r;
-    memset(&r, 0, sizeof r);
-    r.size = sizeof r;
-    return r;
+    WISEI_RETURN_SIZED(wise_trim_result);
 }
 
 typedef struct problem {

@@ -4,6 +4,7 @@
 #include "internal.h"
 #include "rotation.h"
 #include "vec.h"
+#include "sized.h"
 
 wise_status wisei_condition(const wise_craft *craft, double t, const double *y,
                             const wise_controls *u, wise_condition *c)
@@ -133,10 +134,7 @@ wise_status wisei_eval(const wise_craft *craft, double t, const double *y, const
 
 wise_forces wise_forces_default(void)
 {
-    wise_forces f;
-    memset(&f, 0, sizeof f);
-    f.size = sizeof f;
-    return f;
+    WISEI_RETURN_SIZED(wise_forces);
 }
 
 wise_status wise_craft_condition(const wise_craft *craft, const wise_state *state,

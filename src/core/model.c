@@ -4,21 +4,16 @@
 #include "internal.h"
 #include "rotation.h"
 #include "vec.h"
+#include "sized.h"
 
 wise_model wise_model_default(void)
 {
-    wise_model m;
-    memset(&m, 0, sizeof m);
-    m.size = sizeof m;
-    return m;
+    WISEI_RETURN_SIZED(wise_model);
 }
 
 wise_atmosphere wise_atmosphere_default(void)
 {
-    wise_atmosphere a;
-    memset(&a, 0, sizeof a);
-    a.size = sizeof a;
-    return a;
+    WISEI_RETURN_SIZED(wise_atmosphere);
 }
 
 wise_status wise_model_eval(const wise_model *model, const wise_condition *cond, wise_wrench *out,

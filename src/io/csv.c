@@ -25,14 +25,6 @@ struct wise_csv {
     char **dkey, **dval; /* both cap_dir long */
 };
 
-static char *trim(char *s)
-{
-    char *e;
-    while (*s == ' ' || *s == '\t') s++;
-    e = s + strlen(s);
-    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) *--e = '\0';
-    return s;
-}
 
 static char *dup_str(const char *s)
 {
@@ -70,8 +62,8 @@ static wise_status add_directive(wise_csv *c, char *body, long line, wise_error_
         c->dval = v;
         c->cap_dir = cap;
     }
-    c->dkey[c->ndir] = trim(body);
-    c->dval[c->ndir] = trim(colon + 1);
+    c->dkey[c->ndir] = wisei_trim(body);
+    c->dval[c->ndir] = wisei_trim(colon + 1);
     if (!*c->dkey[c->ndir]) return wisei_fail(err, WISE_E_PARSE, c->source, line, "a '#!' directive has an empty key");
     if (wise_csv_directive(c, c->dkey[c->ndir]))
         return wisei_fail(err, WISE_E_PARSE, c->source, line, "the directive '%s' appears twice", c->dkey[c->ndir]);
@@ -87,7 +79,7 @@ static size_t split(char *line, char **out, size_t max)
     for (;;) {
         char *comma = strchr(p, ',');
         if (comma) *comma = '\0';
-        if (n < max) out[n] = trim(p);
+        if (n < max) out[n] = wisei_trim(p);
         n++;
         if (!comma || n > max) break;
         p = comma + 1;
@@ -151,7 +143,7 @@ static wise_status parse_lines(wise_csv *c, size_t length, wise_error_info *err)
         if (e - p > MAX_LINE)
             return wisei_fail(err, WISE_E_LIMIT, c->source, line, "the line is longer than %d bytes", MAX_LINE);
         *e = '\0';
-        s = trim(p);
+        s = wisei_trim(p);
         if (s[0] == '#' && s[1] == '!') st = add_directive(c, s + 2, line, err);
         else if (s[0] != '#' && s[0] != '\0') st = add_row(c, s, line, err);
         if (st != WISE_OK) return st;

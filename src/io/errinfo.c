@@ -1,17 +1,15 @@
-/* Error reports for the file readers. */
+/* Error reports for the file readers, and the file writers' shared rules. */
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "errinfo.h"
+#include "core/sized.h"
 
 wise_error_info wise_error_info_default(void)
 {
-    wise_error_info e;
-    memset(&e, 0, sizeof e);
-    e.size = sizeof e;
-    return e;
+    WISEI_RETURN_SIZED(wise_error_info);
 }
 
 wise_status wisei_fail(wise_error_info *err, wise_status st, const char *source, long line,
@@ -54,4 +52,45 @@ wise_status wisei_read_file(const char *path, size_t max, char **text, size_t *l
     *text = buf;
     *length = n;
     return WISE_OK;
+}
+
+char *wisei_trim(char *s)
+{
+    char *e;
+    while (*s == ' ' || *s == '\t') s++;
+    e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) *--e = '\0';
+    return s;
+}
+
+wise_status wisei_part_open(const char *path, int overwrite, char **tmp, FILE **f)
+{
+    FILE *probe;
+    size_t n = strlen(path);
+    *tmp = NULL;
+    *f = NULL;
+    if (!overwrite && (probe = fopen(path, "r")) != NULL) {
+        fclose(probe);
+        return WISE_E_EXISTS;
+    }
+    if (!(*tmp = (char *)malloc(n + 6))) return WISE_E_NOMEM;
+    memcpy(*tmp, path, n);
+    memcpy(*tmp + n, ".part", 6);
+    /* C11's "x": fails if the file exists, so two writers never share a .part */
+    if (!(*f = fopen(*tmp, "wx"))) {
+        wise_status st = (probe = fopen(*tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;
+        if (probe) fclose(probe);
+        free(*tmp);
+        *tmp = NULL;
+        return st;
+    }
+    return WISE_OK;
+}
+
+int wisei_part_finish(FILE *f, const char *tmp, const char *path, int ok)
+{
+    if (fclose(f) != 0) ok = 0;
+    if (ok && rename(tmp, path) == 0) return 1;
+    remove(tmp);
+    return 0;
 }

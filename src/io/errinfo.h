@@ -1,13 +1,27 @@
-/* Filling a wise_error_info, and reading a bounded file (internal). */
+/* Filling a wise_error_info, reading a bounded file, and writing one safely (internal). */
 #ifndef WISE_IO_ERRINFO_H
 #define WISE_IO_ERRINFO_H
 
+#include <stdio.h>
 #include "wise/base.h"
 
 #if defined(__GNUC__)
 #define WISEI_PRINTF(a, b) __attribute__((format(printf, a, b)))
 #else
 #define WISEI_PRINTF(a, b)
+/* Strips blanks (and a CR) from both ends of s in place; returns the first non-blank. */
+char *wisei_trim(char *s);
+
+/* Every file writer's rules: refuses path if it exists (unless overwrite) and opens path.part
+ * exclusively, so a file of the user's is never replaced before the writer succeeds and a
+ * path.part already there is never clobbered. *tmp (path.part, to free) and *f on success.
+ * Errors: WISE_E_EXISTS (path or path.part), WISE_E_IO, WISE_E_NOMEM. */
+wise_status wisei_part_open(const char *path, int overwrite, char **tmp, FILE **f);
+
+/* Closes f and, if ok and the close succeeds, renames tmp onto path; otherwise removes tmp.
+ * Returns nonzero when path was written. */
+int wisei_part_finish(FILE *f, const char *tmp, const char *path, int ok);
+
 #endif
 
 /* Writes source, line and a printf-style message into err (if not NULL and its size is
@@ -19,5 +33,18 @@ wise_status wisei_fail(wise_error_info *err, wise_status st, const char *source,
  * Errors: WISE_E_IO (cannot open or read: err says why), WISE_E_LIMIT (larger than max),
  * WISE_E_NOMEM. */
 wise_status wisei_read_file(const char *path, size_t max, char **text, size_t *length, wise_error_info *err);
+
+/* Strips blanks (and a CR) from both ends of s in place; returns the first non-blank. */
+char *wisei_trim(char *s);
+
+/* Every file writer's rules: refuses path if it exists (unless overwrite) and opens path.part
+ * exclusively, so a file of the user's is never replaced before the writer succeeds and a
+ * path.part already there is never clobbered. *tmp (path.part, to free) and *f on success.
+ * Errors: WISE_E_EXISTS (path or path.part), WISE_E_IO, WISE_E_NOMEM. */
+wise_status wisei_part_open(const char *path, int overwrite, char **tmp, FILE **f);
+
+/* Closes f and, if ok and the close succeeds, renames tmp onto path; otherwise removes tmp.
+ * Returns nonzero when path was written. */
+int wisei_part_finish(FILE *f, const char *tmp, const char *path, int ok);
 
 #endif

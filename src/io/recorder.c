@@ -8,7 +8,9 @@
 #include "wise/run.h"
 #include "core/internal.h"
 #include "core/vec.h"
+#include "errinfo.h"
 #include "recorder.h"
+#include "core/sized.h"
 
 #define RAD2DEG (180.0 / WISEI_PI)
 #define KNOT 0.514444444444444   /* m/s */
@@ -16,10 +18,7 @@
 
 wise_sink wise_sink_default(void)
 {
-    wise_sink s;
-    memset(&s, 0, sizeof s);
-    s.size = sizeof s;
-    return s;
+    WISEI_RETURN_SIZED(wise_sink);
 }
 
 void wise_sink_close(wise_sink *sink)
@@ -131,14 +130,7 @@ static void csv_close(void *ctx)
 {
     csv_sink *s = (csv_sink *)ctx;
     if (!s) return;
-    if (s->f) {
-        if (fclose(s->f) != 0) s->failed = 1;
-        if (!s->failed) {
-            if (rename(s->tmp, s->path) != 0) remove(s->tmp);
-        } else {
-            remove(s->tmp);
-        }
-    }
+    if (s->f) wisei_part_finish(s->f, s->tmp, s->path, !s->failed);
     free(s->path);
     free(s->tmp);
     free(s);
@@ -147,27 +139,17 @@ static void csv_close(void *ctx)
 wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out)
 {
     csv_sink *s;
-    FILE *probe;
     size_t n;
+    wise_status st;
     if (!path || !out) return WISE_E_NULL;
-    if (!overwrite && (probe = fopen(path, "r")) != NULL) {
-        fclose(probe);
-        return WISE_E_EXISTS;
-    }
-    s = (csv_sink *)calloc(1, sizeof *s);
     n = strlen(path);
-    if (!s || !(s->path = (char *)malloc(n + 1)) || !(s->tmp = (char *)malloc(n + 6))) {
-        if (s) { free(s->path); free(s); }
+    s = (csv_sink *)calloc(1, sizeof *s);
+    if (!s || !(s->path = (char *)malloc(n + 1))) {
+        free(s);
         return WISE_E_NOMEM;
     }
     memcpy(s->path, path, n + 1);
-    memcpy(s->tmp, path, n);
-    memcpy(s->tmp + n, ".part", 6);
-    /* "x": a FILE.part of the user's (or of a run still writing) is never clobbered */
-    s->f = fopen(s->tmp, "wx");
-    if (!s->f) {
-        wise_status st = (probe = fopen(s->tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;
-        if (probe) fclose(probe);
+    if ((st = wisei_part_open(path, overwrite, &s->tmp, &s->f)) != WISE_OK) {
         csv_close(s);
         return st;
     }

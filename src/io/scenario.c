@@ -24,14 +24,6 @@ typedef struct reader {
 
 #define FAIL(...) wisei_fail(rd->err, WISE_E_PARSE, rd->source, rd->line, __VA_ARGS__)
 
-static char *trim(char *s)
-{
-    char *e;
-    while (*s == ' ' || *s == '\t') s++;
-    e = s + strlen(s);
-    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) *--e = '\0';
-    return s;
-}
 
 /* Splits on blanks; returns the number of words (at most max; -1 when there are more). */
 static int words(char *s, char **w, int max)
@@ -81,7 +73,7 @@ static wise_status key_run(reader *rd, const char *k, char *v)
     if (strcmp(k, "rtol") == 0) return one_number(rd, k, v, 1e-12, 1e-2, &s->rtol);
     if (strcmp(k, "atol") == 0) return one_number(rd, k, v, 1e-14, 1e-2, &s->atol);
     if (strcmp(k, "output_rate") == 0) return one_number(rd, k, v, 0, 1000, &s->output_rate);
-    if (strcmp(k, "integrator") == 0) return choice(rd, k, trim(v), integ, &s->integrator);
+    if (strcmp(k, "integrator") == 0) return choice(rd, k, wisei_trim(v), integ, &s->integrator);
     if (strcmp(k, "name") == 0) {
         if (strlen(v) >= sizeof s->name || !*v) return FAIL("'name' must be 1 to %zu characters", sizeof s->name - 1);
         strcpy(s->name, v);
@@ -97,7 +89,7 @@ static wise_status key_run(reader *rd, const char *k, char *v)
 
 static wise_status yes(reader *rd, const char *k, char *v, int *out)
 {
-    v = trim(v);
+    v = wisei_trim(v);
     if (strcmp(v, "yes") == 0) *out = 1;
     else if (strcmp(v, "no") == 0) *out = 0;
     else return FAIL("'%s' must be yes or no", k);
@@ -110,10 +102,10 @@ static wise_status key_craft(reader *rd, const char *k, char *v)
                              *const rates[] = {"per-rad-s", "nondimensional", NULL}, *const air[] = {"isa", "sea-level", NULL};
     wise_scenario *s = rd->s;
     if (strcmp(k, "mass") == 0) return one_number(rd, k, v, 100, 100000, &s->mass);
-    if (strcmp(k, "thrust") == 0) return choice(rd, k, trim(v), thrust, &s->thrust);
-    if (strcmp(k, "hydro") == 0) return choice(rd, k, trim(v), hydro, &s->hydro);
-    if (strcmp(k, "rates") == 0) return choice(rd, k, trim(v), rates, &s->rates);
-    if (strcmp(k, "air") == 0) return choice(rd, k, trim(v), air, &s->sea_level);
+    if (strcmp(k, "thrust") == 0) return choice(rd, k, wisei_trim(v), thrust, &s->thrust);
+    if (strcmp(k, "hydro") == 0) return choice(rd, k, wisei_trim(v), hydro, &s->hydro);
+    if (strcmp(k, "rates") == 0) return choice(rd, k, wisei_trim(v), rates, &s->rates);
+    if (strcmp(k, "air") == 0) return choice(rd, k, wisei_trim(v), air, &s->sea_level);
     if (strcmp(k, "planing") == 0) {
         int no;
         wise_status st = yes(rd, k, v, &no);
@@ -129,7 +121,7 @@ static wise_status key_initial(reader *rd, const char *k, char *v)
     wise_scenario *s = rd->s;
     wise_status st;
     double d;
-    if (strcmp(k, "kind") == 0) return choice(rd, k, trim(v), kinds, &s->init);
+    if (strcmp(k, "kind") == 0) return choice(rd, k, wisei_trim(v), kinds, &s->init);
     if (strcmp(k, "speed") == 0) return one_number(rd, k, v, 0, 150, &s->speed);
     if (strcmp(k, "height") == 0) return one_number(rd, k, v, -2, 1000, &s->height);
     if (strcmp(k, "power") == 0) return one_number(rd, k, v, 0, 1, &s->controls.power);
@@ -287,7 +279,7 @@ static wise_status parse_line(reader *rd, char *line)
 {
     char *eq, *k, *v, *hash = strchr(line, '#');
     if (hash) *hash = '\0';
-    line = trim(line);
+    line = wisei_trim(line);
     if (!*line) return WISE_OK;
     if (*line == '[') {
         char *close = strchr(line, ']');
@@ -304,8 +296,8 @@ static wise_status parse_line(reader *rd, char *line)
     eq = strchr(line, '=');
     if (!eq) return FAIL("expected 'key = value' or a [section]");
     *eq = '\0';
-    k = trim(line);
-    v = trim(eq + 1);
+    k = wisei_trim(line);
+    v = wisei_trim(eq + 1);
     if (!*k) return FAIL("a key is missing before '='");
     if (!*v) return FAIL("'%s' has no value", k);
     if (!rd->section[0]) return FAIL("'%s' comes before any [section]", k);

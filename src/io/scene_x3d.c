@@ -6,6 +6,7 @@
 #include "wise/scene.h"
 #include "core/rotation.h"
 #include "core/vec.h"
+#include "errinfo.h"
 
 #define MAX_KEYS 200000
 
@@ -151,12 +152,8 @@ static void x3d_close(void *ctx)
     x3d *s = (x3d *)ctx;
     if (!s) return;
     if (s->f) {
-        int bad = 1;
-        if (s->n >= 1) {
-            write_scene(s->f, s);
-            bad = ferror(s->f) != 0;
-        }
-        if (fclose(s->f) != 0 || bad || rename(s->tmp, s->path) != 0) remove(s->tmp);
+        if (s->n >= 1) write_scene(s->f, s);
+        wisei_part_finish(s->f, s->tmp, s->path, s->n >= 1 && !ferror(s->f));
     }
     free(s->k);
     free(s->path);
@@ -167,27 +164,17 @@ static void x3d_close(void *ctx)
 wise_status wise_sink_x3d(const char *path, int overwrite, wise_sink *out)
 {
     x3d *s;
-    FILE *probe;
     size_t n;
+    wise_status st;
     if (!path || !out) return WISE_E_NULL;
-    if (!overwrite && (probe = fopen(path, "r")) != NULL) {
-        fclose(probe);
-        return WISE_E_EXISTS;
-    }
     n = strlen(path);
     s = (x3d *)calloc(1, sizeof *s);
-    if (!s || !(s->path = (char *)malloc(n + 1)) || !(s->tmp = (char *)malloc(n + 6))) {
-        if (s) free(s->path);
+    if (!s || !(s->path = (char *)malloc(n + 1))) {
         free(s);
         return WISE_E_NOMEM;
     }
     memcpy(s->path, path, n + 1);
-    memcpy(s->tmp, path, n);
-    memcpy(s->tmp + n, ".part", 6);
-    s->f = fopen(s->tmp, "wx");
-    if (!s->f) {
-        wise_status st = (probe = fopen(s->tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;
-        if (probe) fclose(probe);
+    if ((st = wisei_part_open(path, overwrite, &s->tmp, &s->f)) != WISE_OK) {
         x3d_close(s);
         return st;
     }

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "hull.h"
 #include "core/vec.h"
+#include "core/sized.h"
 
 static int cmp_u64(const void *a, const void *b)
 {
@@ -168,8 +169,5 @@ wise_status wise_hull_volume(const wise_hull *h, double *volume, wise_vec3 *cent
 
 wise_immersion wise_immersion_default(void)
 {
-    wise_immersion im;
-    memset(&im, 0, sizeof im);
-    im.size = sizeof im;
-    return im;
+    WISEI_RETURN_SIZED(wise_immersion);
 }

@@ -7,6 +7,7 @@
 #include "core/internal.h"
 #include "core/vec.h"
 #include "savitsky.h"
+#include "core/sized.h"
 
 #define DEG_PER_RAD (180.0 / WISEI_PI)
 
@@ -119,18 +120,12 @@ wise_status wise_savitsky_centre(double lambda, double cv, double *lp_over_b)
 
 wise_planing_case wise_planing_case_default(void)
 {
-    wise_planing_case c;
-    memset(&c, 0, sizeof c);
-    c.size = sizeof c;
-    return c;
+    WISEI_RETURN_SIZED(wise_planing_case);
 }
 
 wise_planing_result wise_planing_result_default(void)
 {
-    wise_planing_result r;
-    memset(&r, 0, sizeof r);
-    r.size = sizeof r;
-    return r;
+    WISEI_RETURN_SIZED(wise_planing_result);
 }
 
 /* For a trim: lambda from the lift needed, and how far the centre of pressure falls short of

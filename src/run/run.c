@@ -7,6 +7,7 @@
 #include "core/vec.h"
 #include "io/recorder.h"
 #include "schedule.h"
+#include "core/sized.h"
 
 #define MAX_EVENTS 16
 
@@ -25,10 +26,7 @@ wise_run_def wise_run_def_default(void)
 
 wise_run_result wise_run_result_default(void)
 {
-    wise_run_result r;
-    memset(&r, 0, sizeof r);
-    r.size = sizeof r;
-    return r;
+    WISEI_RETURN_SIZED(wise_run_result);
 }
 
 typedef struct run {

@@ -7,6 +7,7 @@
 #include "core/internal.h"
 #include "core/rotation.h"
 #include "core/vec.h"
+#include "core/sized.h"
 
 typedef struct embedded_file { const char *name, *text; } embedded_file;
 extern const embedded_file wisei_builtin_scenarios[];
@@ -33,10 +34,7 @@ const char *wise_scenario_builtin_name(size_t index)
 
 wise_summary wise_summary_default(void)
 {
-    wise_summary s;
-    memset(&s, 0, sizeof s);
-    s.size = sizeof s;
-    return s;
+    WISEI_RETURN_SIZED(wise_summary);
 }
 
 wise_status wise_summary_get(const wise_summary *s, const char *label, double *out)
