@@ -96,6 +96,73 @@ class TestCore(unittest.TestCase):
         self.assertEqual(e.exception.name, "WISE_E_INERTIA")
         self.assertEqual(s.vel_body, (1.0, 2.0, 3.0))
 
+    def test_rotation_helpers(self):
+        e = (0.3, -1.2, 2.5)
+        q = wise.quat_from_euler(e)
+        self.assertGreaterEqual(q[0], 0.0)
+        for a, b in zip(wise.euler_from_quat(q), e):
+            self.assertAlmostEqual(a, b, places=12)
+        m = wise.dcm_from_quat(q)
+        self.assertAlmostEqual(m[0][2], -math.sin(e[1]), places=14)  # eq. 2-15: C13 = -sin(theta)
+        with self.assertRaises(wise.WiseError) as ex:
+            wise.euler_from_quat((0.0, 0.0, 0.0, 0.0))
+        self.assertEqual(ex.exception.name, "WISE_E_RANGE")
+
+    def test_vector_and_derivatives(self):
+        c = wise.Craft.create(mass=10.0)
+        c.set_model("gravity", wise.BuiltinModel.gravity())
+        c.set_model("prop", Push(20.0))
+        s = c.state()
+        s.vel_body = (3.0, 0.0, 0.0)
+        v = s.vector
+        self.assertEqual(v[3], 3.0)
+        self.assertEqual(v[9], 1.0)  # q0 of the level attitude
+        self.assertEqual(v[13], 10.0)
+        d = s.derivatives(c)
+        self.assertAlmostEqual(d["vel_body_dot"][0], 2.0, places=12)  # 20 N on 10 kg
+        self.assertAlmostEqual(d["vel_body_dot"][2], G0, places=12)
+        self.assertAlmostEqual(d["pos_ned_dot"][0], 3.0, places=12)
+        self.assertEqual(d["mass_dot"], 0.0)  # Push burns nothing
+        s.vector = v[:3] + (5.0,) + v[4:]
+        self.assertEqual(s.vel_body[0], 5.0)
+        with self.assertRaises(ValueError):
+            s.vector = v[:5]
+        with self.assertRaises(wise.WiseError):
+            s.vector = v[:13] + (-1.0,)
+        self.assertEqual(s.mass, 10.0)
+
+    def test_cockpit_record(self):
+        c = wise.Craft.wise8()
+        s = c.state()
+        wise.trim(c, speed=40.0, height=1.7, state=s)
+        r = s.record(c)
+        self.assertAlmostEqual(r["airspeed_kt"], 40.0 / 0.514444, places=3)
+        self.assertAlmostEqual(r["V"], 40.0, places=9)
+        self.assertAlmostEqual(r["H"], 1.7, places=9)
+        self.assertAlmostEqual(r["heading_deg"], 0.0, places=9)
+        self.assertEqual(set(r), set(wise.History.FIELDS))
+
+    def test_atmospheres(self):
+        c = wise.Craft.create(mass=1.0)
+        self.assertEqual(c.mass, 1.0)
+        s = c.state()
+        s.pos_ned = (0.0, 0.0, -3000.0)
+        c.set_atmosphere("sea-level")
+        self.assertAlmostEqual(s.condition(c).air.density, 1.225, places=6)  # p / (R T) of section 2.8
+        c.set_atmosphere("isa")
+        self.assertAlmostEqual(s.condition(c).air.density, wise.isa(3000.0)["density"], places=12)
+        c.set_atmosphere(lambda h: (250.0, 80000.0, 1.0 + h / 1e4, 320.0))
+        self.assertAlmostEqual(s.condition(c).air.density, 1.3, places=12)
+
+        def broken(h):
+            raise RuntimeError("no air")
+        c.set_atmosphere(broken)
+        with self.assertRaises(wise.WiseError) as e:
+            s.step(c, 0.01)
+        self.assertIsInstance(e.exception.__cause__, RuntimeError)
+        with self.assertRaises(ValueError):
+            c.set_atmosphere("mars")
+
 
 class TestModels(unittest.TestCase):
     def test_python_model_in_and_out(self):
@@ -189,6 +256,19 @@ class TestData(unittest.TestCase):
         # at the float equilibrium the buoyancy carries the weight, through the CG
         self.assertAlmostEqual(-f[2] * math.cos(theta) + f[0] * math.sin(theta), 3200 * G0, delta=1e-3)
         self.assertAlmostEqual(mom[1], 0.0, delta=1e-3)
+        # Savitsky's formulas alone, against their published forms (eqs. B-2, B-3, B-11)
+        sv = wise.savitsky(trim=wise.deg(4.0), lam=2.0, cv=5.0, deadrise=wise.deg(15.0))
+        cl0 = 4.0 ** 1.1 * (0.012 * math.sqrt(2.0) + 0.0055 * 2.0 ** 2.5 / 25.0)
+        self.assertAlmostEqual(sv["cl0"], cl0, places=14)
+        self.assertAlmostEqual(sv["clbeta"], cl0 - 0.0065 * 15.0 * cl0 ** 0.6, places=14)
+        self.assertAlmostEqual(sv["lp_over_b"], 2.0 * (0.75 - 1.0 / (5.21 * 25.0 / 4.0 + 2.39)), places=14)
+        self.assertAlmostEqual(wise.savitsky_lambda(sv["clbeta"], wise.deg(4.0), 5.0, wise.deg(15.0)), 2.0,
+                               places=9)
+        with self.assertRaises(wise.WiseError):
+            wise.savitsky(trim=wise.deg(4.0), lam=2.0, cv=0.0)
+        dv = wise.wise8_derivatives()
+        self.assertAlmostEqual(dv["cmq"], -0.42786, places=12)
+        self.assertAlmostEqual(dv["cmde"], -0.021141 * 180.0 / math.pi, places=9)  # per degree in the CSV
 
 
 class TestFlight(unittest.TestCase):
@@ -242,6 +322,10 @@ class TestFlight(unittest.TestCase):
         wise.trim(self.craft, speed=40, height=2, state=s2)
         pilot = wise.Pilot(self.craft, bank=wise.deg(15.2), sideslip=0.0, height=2.0, airspeed=40.0)
         hist, _ = wise.run(self.craft, s2, 20.0, pilot=pilot)
+        sch = wise.Schedule().set("elevator", [(0.0, 0.0), (25.0, wise.deg(-12.0))], "step")
+        self.assertEqual(sch.controls(24.9, {"power": 1.0}), {"elevator": 0.0, "aileron": 0.0, "rudder": 0.0,
+                                                              "power": 1.0})
+        self.assertAlmostEqual(sch.controls(25.0)["elevator"], wise.deg(-12.0), places=15)
         self.assertAlmostEqual(wise.to_deg(hist["phi"][-1]), 15.2, delta=1.0)
 
     def test_scenarios(self):
@@ -250,6 +334,12 @@ class TestFlight(unittest.TestCase):
         self.assertAlmostEqual(summary["lift-off (H = 0.72 m)"][0], 26.0, delta=1.5)
         self.assertEqual(summary["lift-off (H = 0.72 m)"][1], "s")
         self.assertGreater(len(hist), 100)
+        text = "[run]\nname = mine\nend = 1\n[initial]\nkind = trim\nspeed = 40\nheight = 1.7\n"
+        summary, hist = wise.Scenario(text=text).run()
+        self.assertAlmostEqual(hist["time"][-1], 1.0, places=9)
+        with self.assertRaises(wise.WiseError) as e:
+            wise.Scenario(text="[run]\nend = soon\n")
+        self.assertIn("<text>:2", str(e.exception))
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "bad.scn")
             with open(path, "w") as f:

@@ -13,9 +13,11 @@ by History.to_numpy() when it is installed. The library is found through WISE_LI
 where 'make install' put it, then the project's build folder, then the system's library path.
 """
 from . import _lib
-from .core import Craft, State, WiseError, deg, to_deg, version, SLOTS
+from .core import (Craft, State, WiseError, deg, to_deg, version, SLOTS, quat_from_euler, euler_from_quat,
+                   dcm_from_quat)
 from .models import PythonModel, BuiltinModel, condition
-from .data import Table, Hull, isa, wise8_value, schoenherr_cf, planing_equilibrium
+from .data import (Table, Hull, isa, wise8_value, schoenherr_cf, planing_equilibrium, savitsky, savitsky_lambda,
+                   wise8_derivatives)
 from .flight import (trim, linearize, eigenvalues, modes, Schedule, Pilot, History, run, Scenario,
                      LINEAR_STATE, LINEAR_INPUT)
 
@@ -30,4 +32,5 @@ __version__ = version()
 __all__ = ["Craft", "State", "WiseError", "deg", "to_deg", "version", "SLOTS", "PythonModel", "BuiltinModel",
            "condition", "trim", "linearize", "eigenvalues", "modes", "Schedule", "Pilot", "History", "run",
            "Scenario", "LINEAR_STATE", "LINEAR_INPUT", "library_path", "Table", "Hull", "isa", "wise8_value",
-           "schoenherr_cf", "planing_equilibrium"]
+           "schoenherr_cf", "planing_equilibrium", "quat_from_euler", "euler_from_quat", "dcm_from_quat", "savitsky",
+           "savitsky_lambda", "wise8_derivatives"]

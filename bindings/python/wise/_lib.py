@@ -363,3 +363,48 @@ _proto("wise_schoenherr_cf", c_int, c_double, P(c_double))
 _proto("wise_planing_case_default", PlaningCase)
 _proto("wise_planing_result_default", PlaningResult)
 _proto("wise_planing_equilibrium", c_int, P(PlaningCase), P(PlaningResult))
+
+
+class Derivative(ctypes.Structure):
+    _fields_ = [("pos_ned_dot", Vec3), ("vel_body_dot", Vec3), ("rates_body_dot", Vec3), ("quat_dot", Quat),
+                ("mass_dot", c_double)]
+
+
+AERO_DERIVATIVES = ("cxq", "czq", "cmq", "cyp", "clp", "cnp", "cyr", "clr", "cnr", "cybeta", "clbeta", "cnbeta",
+                    "cxde", "czde", "cmde", "cyda", "clda", "cnda", "cydr", "cldr", "cndr")
+
+
+class AeroDerivatives(ctypes.Structure):
+    _fields_ = [(n, c_double) for n in AERO_DERIVATIVES]
+
+
+AIR_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_double, POINTER(Air))
+
+
+class Atmosphere(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("name", c_char_p), ("ctx", c_void_p), ("eval", AIR_FN),
+                ("release", RELEASE_FN)]
+
+
+STATE_DIM = 14
+_proto("wise_derivatives", c_int, c_void_p, c_void_p, P(Derivative))
+_proto("wise_state_get_vector", c_int, c_void_p, P(c_double))
+_proto("wise_state_set_vector", c_int, c_void_p, P(c_double))
+_proto("wise_record_state", c_int, c_void_p, c_void_p, P(Record))
+_proto("wise_craft_mass", c_double, c_void_p)
+_proto("wise_craft_slot_wrench", c_int, c_void_p, c_void_p, c_int, P(Wrench))
+_proto("wise_atmosphere_default", Atmosphere)
+_proto("wise_atmosphere_isa", Atmosphere)
+_proto("wise_atmosphere_sea_level", Atmosphere)
+_proto("wise_craft_set_atmosphere", c_int, c_void_p, P(Atmosphere))
+_proto("wise_schedule_eval", c_int, c_void_p, c_double, P(Controls), P(Controls))
+_proto("wise_scenario_parse", c_int, c_char_p, c_size_t, c_char_p, P(c_void_p), P(ErrorInfo))
+_proto("wise_quat_from_euler", c_int, Euler, P(Quat))
+_proto("wise_euler_from_quat", c_int, Quat, P(Euler))
+_proto("wise_dcm_from_quat", c_int, Quat, P(Mat3))
+_proto("wise_savitsky_cl0", c_int, c_double, c_double, c_double, P(c_double))
+_proto("wise_savitsky_clbeta", c_int, c_double, c_double, P(c_double))
+_proto("wise_savitsky_cl0_from_clbeta", c_int, c_double, c_double, P(c_double))
+_proto("wise_savitsky_lambda", c_int, c_double, c_double, c_double, P(c_double))
+_proto("wise_savitsky_centre", c_int, c_double, c_double, P(c_double))
+_proto("wise_wise8_derivatives", c_int, P(AeroDerivatives))

@@ -105,6 +105,47 @@ class Craft:
         """A new state at rest for this craft."""
         return State(self)
 
+    @property
+    def mass(self):
+        """The design mass, kg."""
+        return L.lib.wise_craft_mass(self._h)
+
+    def set_atmosphere(self, atmosphere):
+        """The air the craft flies in: 'isa' (the default), 'sea-level' (the thesis' constant air),
+        or a Python callable altitude (m) -> (temperature K, pressure Pa, density kg/m^3, speed of
+        sound m/s). An exception in the callable fails the step that called it."""
+        if atmosphere == "isa":
+            a = L.lib.wise_atmosphere_isa()
+        elif atmosphere == "sea-level":
+            a = L.lib.wise_atmosphere_sea_level()
+        elif callable(atmosphere):
+            holder = _PythonAir(atmosphere)
+            a = L.lib.wise_atmosphere_default()
+            a.name, a.eval = b"python", holder.cb
+            self._keep.append(holder)
+        else:
+            raise ValueError("atmosphere must be 'isa', 'sea-level' or a callable, not %r" % (atmosphere,))
+        check(L.lib.wise_craft_set_atmosphere(self._h, ctypes.byref(a)), "set_atmosphere")
+
+
+class _PythonAir:
+    """Keeps a Python atmosphere's callback alive as long as the craft that calls it."""
+
+    def __init__(self, fn):
+        self.fn = fn
+        self.last_error = None
+        self.cb = L.AIR_FN(self._call)
+
+    def _call(self, ctx, altitude, out):
+        try:
+            t, p, rho, a = self.fn(altitude)
+            out.contents.temperature, out.contents.pressure = t, p
+            out.contents.density, out.contents.sound_speed = rho, a
+            return 0
+        except Exception as e:  # the library must never see a Python exception
+            self.last_error = e
+            return -9  # WISE_E_MODEL
+
 
 class State:
     """The state of a craft: time, position (NED, z down), body velocity and rates, attitude,
@@ -172,6 +213,39 @@ class State:
         cur.update(c)
         self._set("controls", L.Controls(cur["elevator"], cur["aileron"], cur["rudder"], cur["power"]))
 
+    @property
+    def vector(self):
+        """The integrated variables: x, y, z, u, v, w, p, q, r, q0, q1, q2, q3, mass."""
+        v = (ctypes.c_double * L.STATE_DIM)()
+        check(L.lib.wise_state_get_vector(self._h, v), "vector")
+        return tuple(v)
+
+    @vector.setter
+    def vector(self, values):
+        if len(values) != L.STATE_DIM:
+            raise ValueError("a state vector has %d values, not %d" % (L.STATE_DIM, len(values)))
+        check(L.lib.wise_state_set_vector(self._h, (ctypes.c_double * L.STATE_DIM)(*values)), "vector")
+
+    def derivatives(self, craft):
+        """The state's rates of change on craft: a dict of pos_ned_dot (m/s), vel_body_dot (m/s^2),
+        rates_body_dot (rad/s^2), quat_dot (1/s) and mass_dot (kg/s)."""
+        d = L.Derivative()
+        st = L.lib.wise_derivatives(craft._h, self._h, ctypes.byref(d))
+        if st != 0:
+            _raise_with_model_error(craft, st, "derivatives")
+        return {"pos_ned_dot": tuple(d.pos_ned_dot), "vel_body_dot": tuple(d.vel_body_dot),
+                "rates_body_dot": tuple(d.rates_body_dot),
+                "quat_dot": (d.quat_dot.q0, d.quat_dot.q1, d.quat_dot.q2, d.quat_dot.q3), "mass_dot": d.mass_dot}
+
+    def record(self, craft):
+        """What a run would record now: a dict keyed as History's columns, cockpit signals
+        (airspeed_kt, altitude_m, vertical_speed_fpm, heading_deg, bank_deg, ...) included."""
+        r = L.sized(L.Record)
+        st = L.lib.wise_record_state(craft._h, self._h, ctypes.byref(r))
+        if st != 0:
+            _raise_with_model_error(craft, st, "record")
+        return dict(record_items(r))
+
     def step(self, craft, dt):
         """One RK4 step of dt seconds. A failed step raises WiseError and leaves the state as it was;
         an exception inside a Python model is re-raised with it."""
@@ -195,6 +269,46 @@ class State:
         out["total"] = (tuple(f.total.force), tuple(f.total.moment))
         out["fuel_flow"] = f.fuel_flow
         return out
+
+
+def record_items(r):
+    """The (name, value) pairs of a ctypes Record, in History's column order."""
+    items = [("time", r.time), ("x", r.pos_ned.x), ("y", r.pos_ned.y), ("z", r.pos_ned.z), ("H", r.height),
+             ("altitude", r.altitude), ("u", r.vel_body.x), ("v", r.vel_body.y), ("w", r.vel_body.z),
+             ("V", r.airspeed), ("alpha", r.alpha), ("beta", r.beta), ("gamma", r.gamma), ("phi", r.euler.phi),
+             ("theta", r.euler.theta), ("psi", r.euler.psi), ("p", r.rates_body.x), ("q", r.rates_body.y),
+             ("r", r.rates_body.z), ("Cv", r.cv), ("mass", r.mass), ("elevator", r.controls.elevator),
+             ("aileron", r.controls.aileron), ("rudder", r.controls.rudder), ("power", r.controls.power),
+             ("fuel_flow", r.fuel_flow), ("airspeed_kt", r.airspeed_kt), ("altitude_m", r.altitude_m),
+             ("vertical_speed_fpm", r.vertical_speed_fpm), ("heading_deg", r.heading_deg),
+             ("bank_deg", r.bank_deg), ("path_angle_deg", r.path_angle_deg), ("sideslip_deg", r.sideslip_deg),
+             ("turn_rate_dps", r.turn_rate_dps)]
+    for i, s in enumerate(SLOTS):
+        w = r.slot[i]
+        items += [("%s_%s" % (s, n), v) for n, v in zip(("Fx", "Fy", "Fz", "Mx", "My", "Mz"),
+                                                          tuple(w.force) + tuple(w.moment))]
+    return items
+
+
+def quat_from_euler(euler):
+    """The quaternion (q0, q1, q2, q3), q0 >= 0, of 3-2-1 Euler angles (phi, theta, psi) in rad (eq. 2-17)."""
+    q = L.Quat()
+    check(L.lib.wise_quat_from_euler(L.Euler(*euler), ctypes.byref(q)), "quat_from_euler")
+    return (q.q0, q.q1, q.q2, q.q3)
+
+
+def euler_from_quat(quat):
+    """The Euler angles (phi, theta, psi) in rad of a quaternion, normalised first (eq. 2-16)."""
+    e = L.Euler()
+    check(L.lib.wise_euler_from_quat(L.Quat(*quat), ctypes.byref(e)), "euler_from_quat")
+    return (e.phi, e.theta, e.psi)
+
+
+def dcm_from_quat(quat):
+    """The DCM C_bh (local horizon to body) of a quaternion, as 3 rows (eq. 2-15)."""
+    m = L.Mat3()
+    check(L.lib.wise_dcm_from_quat(L.Quat(*quat), ctypes.byref(m)), "dcm_from_quat")
+    return [[m.m[i][j] for j in range(3)] for i in range(3)]
 
 
 def _raise_with_model_error(craft, status, what):

@@ -178,3 +178,30 @@ def planing_equilibrium(displacement, lcg, beam, deadrise, speed, g, nu, rho_lif
     check(L.lib.wise_planing_equilibrium(ctypes.byref(c), ctypes.byref(r)), "planing")
     return {"cv": r.cv, "clbeta": r.clbeta, "cl0": r.cl0, "lambda": r.lambda_, "trim": r.trim, "vm": r.vm,
             "re": r.re, "cf": r.cf, "df": r.df, "drag": r.drag}
+
+
+def savitsky(trim=None, lam=None, cv=None, deadrise=0.0):
+    """Savitsky's planing formulas (thesis Appendix B) for a prismatic hull at trim (rad), wetted
+    length ratio lam, speed coefficient cv and deadrise (rad): a dict of cl0 (eq. B-3), clbeta
+    (eq. B-2) and lp_over_b, the centre of pressure forward of the transom in beams (eq. B-11)."""
+    cl0, clb, lp = ctypes.c_double(), ctypes.c_double(), ctypes.c_double()
+    check(L.lib.wise_savitsky_cl0(trim, lam, cv, ctypes.byref(cl0)), "savitsky cl0")
+    check(L.lib.wise_savitsky_clbeta(cl0.value, deadrise, ctypes.byref(clb)), "savitsky clbeta")
+    check(L.lib.wise_savitsky_centre(lam, cv, ctypes.byref(lp)), "savitsky centre")
+    return {"cl0": cl0.value, "clbeta": clb.value, "lp_over_b": lp.value}
+
+
+def savitsky_lambda(clbeta, trim, cv, deadrise=0.0):
+    """The wetted length ratio lambda that carries a lift coefficient clbeta at trim (rad), cv and
+    deadrise (rad): eq. B-2 inverted, then eq. B-3 inverted."""
+    cl0, lam = ctypes.c_double(), ctypes.c_double()
+    check(L.lib.wise_savitsky_cl0_from_clbeta(clbeta, deadrise, ctypes.byref(cl0)), "savitsky cl0")
+    check(L.lib.wise_savitsky_lambda(cl0.value, trim, cv, ctypes.byref(lam)), "savitsky lambda")
+    return lam.value
+
+
+def wise8_derivatives():
+    """The WiSE-8's stability and control derivatives (Table D.4) in SI: a dict cxq ... cndr."""
+    d = L.AeroDerivatives()
+    check(L.lib.wise_wise8_derivatives(ctypes.byref(d)), "wise8 derivatives")
+    return {n: getattr(d, n) for n in L.AERO_DERIVATIVES}

@@ -3,7 +3,7 @@ import ctypes
 import math
 
 from . import _lib as L
-from .core import WiseError, check, _raise_with_model_error
+from .core import WiseError, check, record_items, _raise_with_model_error
 
 LINEAR_STATE = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x", "y", "z")
 LINEAR_INPUT = ("elevator", "aileron", "rudder", "power")
@@ -81,6 +81,15 @@ class Schedule:
                                       {"step": 0, "linear": 1}[interp]), "schedule " + channel)
         return self
 
+    def controls(self, t, base=None):
+        """The controls at time t (s): scheduled channels from the schedule, the others from base
+        (a dict; missing channels 0)."""
+        base = dict(base or {})
+        b = L.Controls(*[base.get(c, 0.0) for c in self.CHANNELS])
+        out = L.Controls()
+        check(L.lib.wise_schedule_eval(self._h, t, ctypes.byref(b), ctypes.byref(out)), "schedule")
+        return {c: getattr(out, c) for c in self.CHANNELS}
+
 
 class Pilot:
     """The built-in pilot: Pilot(bank=0.26, sideslip=0.0, height=2.0, airspeed=40.0), each hold a
@@ -108,30 +117,15 @@ class History:
     """A recorded time history: a dict of columns (lists); to_numpy() gives arrays when numpy is
     installed."""
 
-    FIELDS = ("time", "x", "y", "z", "H", "altitude", "u", "v", "w", "V", "alpha", "beta", "gamma", "phi",
-              "theta", "psi", "p", "q", "r", "Cv", "mass", "elevator", "aileron", "rudder", "power", "fuel_flow",
-              "airspeed_kt", "vertical_speed_fpm", "heading_deg", "bank_deg", "turn_rate_dps") + tuple(
-        "%s_%s" % (s, c) for s in ("aero", "hydro", "prop", "gravity") for c in ("Fx", "Fy", "Fz", "Mx", "My", "Mz"))
+    FIELDS = tuple(name for name, _ in record_items(L.Record()))
 
     def __init__(self):
         self.columns = {f: [] for f in self.FIELDS}
 
     def _add(self, r):
         c = self.columns
-        for k, v in (("time", r.time), ("x", r.pos_ned.x), ("y", r.pos_ned.y), ("z", r.pos_ned.z),
-                     ("H", r.height), ("altitude", r.altitude), ("u", r.vel_body.x), ("v", r.vel_body.y),
-                     ("w", r.vel_body.z), ("V", r.airspeed), ("alpha", r.alpha), ("beta", r.beta),
-                     ("gamma", r.gamma), ("phi", r.euler.phi), ("theta", r.euler.theta), ("psi", r.euler.psi),
-                     ("p", r.rates_body.x), ("q", r.rates_body.y), ("r", r.rates_body.z), ("Cv", r.cv),
-                     ("mass", r.mass), ("elevator", r.controls.elevator), ("aileron", r.controls.aileron),
-                     ("rudder", r.controls.rudder), ("power", r.controls.power), ("fuel_flow", r.fuel_flow),
-                     ("airspeed_kt", r.airspeed_kt), ("vertical_speed_fpm", r.vertical_speed_fpm),
-                     ("heading_deg", r.heading_deg), ("bank_deg", r.bank_deg), ("turn_rate_dps", r.turn_rate_dps)):
+        for k, v in record_items(r):
             c[k].append(v)
-        for i, s in enumerate(("aero", "hydro", "prop", "gravity")):
-            w = r.slot[i]
-            for name, v in zip(("Fx", "Fy", "Fz", "Mx", "My", "Mz"), tuple(w.force) + tuple(w.moment)):
-                c["%s_%s" % (s, name)].append(v)
 
     def __len__(self):
         return len(self.columns["time"])
@@ -204,13 +198,18 @@ def run(craft, state, t_end, schedule=None, pilot=None, events=(), integrator="r
 
 
 class Scenario:
-    """A scenario: Scenario('takeoff') for a shipped one, Scenario(path='my.scn') for a file."""
+    """A scenario: Scenario('takeoff') for a shipped one, Scenario(path='my.scn') for a file,
+    Scenario(text='[run]...') for text (its format: the README's 'Scenario files')."""
 
-    def __init__(self, name=None, path=None):
+    def __init__(self, name=None, path=None, text=None):
         self._h = ctypes.c_void_p()
-        if path is not None:
+        if path is not None or text is not None:
             err = L.sized(L.ErrorInfo)
-            st = L.lib.wise_scenario_load(path.encode(), ctypes.byref(self._h), ctypes.byref(err))
+            if path is not None:
+                st = L.lib.wise_scenario_load(path.encode(), ctypes.byref(self._h), ctypes.byref(err))
+            else:
+                data = text.encode()
+                st = L.lib.wise_scenario_parse(data, len(data), b"<text>", ctypes.byref(self._h), ctypes.byref(err))
             if st != 0:
                 raise WiseError(st, "%s:%d: %s" % (err.source.decode(), err.line, err.message.decode()))
         else:
