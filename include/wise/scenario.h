@@ -74,7 +74,7 @@ typedef struct wise_summary {
 /* A cleared summary with size set. */
 WISE_API wise_summary wise_summary_default(void);
 
-/* The value of the line whose label is label; WISE_E_ARGUMENT if there is none. */
+/* The value of the line whose label is label. Errors: WISE_E_NULL, WISE_E_ARGUMENT (no such line). */
 WISE_API wise_status wise_summary_get(const wise_summary *summary, const char *label, double *out);
 
 /* Builds the scenario's craft and initial state, flies it, and fills the summary; the time

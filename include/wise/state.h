@@ -34,45 +34,52 @@ WISE_API wise_status wise_state_copy(wise_state *dst, const wise_state *src);
 WISE_API wise_status wise_state_set_time(wise_state *state, double time);
 WISE_API wise_status wise_state_get_time(const wise_state *state, double *out);
 
-/* CG position in the local horizon frame (x north, y east, z down; water at z = 0), m. */
+/* CG position in the local horizon frame (x north, y east, z down; water at z = 0), m.
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE (set). */
 WISE_API wise_status wise_state_set_pos_ned(wise_state *state, wise_vec3 pos);
 WISE_API wise_status wise_state_get_pos_ned(const wise_state *state, wise_vec3 *out);
 
-/* CG velocity in body axes (u, v, w), m/s. */
+/* CG velocity in body axes (u, v, w), m/s. Errors: WISE_E_NULL, WISE_E_NONFINITE (set). */
 WISE_API wise_status wise_state_set_vel_body(wise_state *state, wise_vec3 vel);
 WISE_API wise_status wise_state_get_vel_body(const wise_state *state, wise_vec3 *out);
 
-/* CG velocity in the local horizon frame, m/s (read only: it follows from attitude and u, v, w). */
+/* CG velocity in the local horizon frame, m/s (read only: it follows from attitude and u, v, w).
+ * Errors: WISE_E_NULL. */
 WISE_API wise_status wise_state_get_vel_ned(const wise_state *state, wise_vec3 *out);
 
-/* Angular velocity in body axes (p, q, r), rad/s. */
+/* Angular velocity in body axes (p, q, r), rad/s. Errors: WISE_E_NULL, WISE_E_NONFINITE (set). */
 WISE_API wise_status wise_state_set_rates_body(wise_state *state, wise_vec3 rates);
 WISE_API wise_status wise_state_get_rates_body(const wise_state *state, wise_vec3 *out);
 
-/* Attitude as a quaternion; set normalises it. Errors also WISE_E_RANGE (zero quaternion). */
+/* Attitude as a quaternion; set normalises it. Errors: WISE_E_NULL, WISE_E_NONFINITE and
+ * WISE_E_RANGE (a zero quaternion) on set. */
 WISE_API wise_status wise_state_set_quat(wise_state *state, wise_quat q);
 WISE_API wise_status wise_state_get_quat(const wise_state *state, wise_quat *out);
 
-/* Attitude as 3-2-1 Euler angles, rad (set: eq. 2-17; get: eq. 2-16). */
+/* Attitude as 3-2-1 Euler angles, rad (set: eq. 2-17; get: eq. 2-16). Errors: WISE_E_NULL,
+ * WISE_E_NONFINITE (set). */
 WISE_API wise_status wise_state_set_euler(wise_state *state, wise_euler e);
 WISE_API wise_status wise_state_get_euler(const wise_state *state, wise_euler *out);
 
-/* Attitude as the DCM C_bh, local horizon -> body (eq. 2-15); read only. */
+/* Attitude as the DCM C_bh, local horizon -> body (eq. 2-15); read only. Errors: WISE_E_NULL. */
 WISE_API wise_status wise_state_get_dcm(const wise_state *state, wise_mat3 *out);
 
-/* Mass, kg. Errors also WISE_E_MASS (<= 0). */
+/* Mass, kg. Errors: WISE_E_NULL, WISE_E_NONFINITE and WISE_E_MASS (<= 0) on set. */
 WISE_API wise_status wise_state_set_mass(wise_state *state, double mass);
 WISE_API wise_status wise_state_get_mass(const wise_state *state, double *out);
 
-/* Controls in force: deflections in rad within +-pi/2, power 0..1. Errors also WISE_E_RANGE. */
+/* Controls in force: deflections in rad within +-pi/2, power 0..1. Errors: WISE_E_NULL,
+ * WISE_E_NONFINITE and WISE_E_RANGE on set. */
 WISE_API wise_status wise_state_set_controls(wise_state *state, wise_controls controls);
 WISE_API wise_status wise_state_get_controls(const wise_state *state, wise_controls *out);
 
-/* The integrated variables as a vector of WISE_STATE_DIM doubles (order: see WISE_STATE_DIM). */
+/* The integrated variables as a vector of WISE_STATE_DIM doubles (order: see WISE_STATE_DIM).
+ * Errors: WISE_E_NULL. */
 WISE_API wise_status wise_state_get_vector(const wise_state *state, double out[WISE_STATE_DIM]);
 
 /* Sets the integrated variables from a vector; checks all of it (finite, mass > 0, quaternion
- * not zero) before writing any of it. The quaternion is stored as given (not normalised). */
+ * not zero) before writing any of it. The quaternion is stored as given (not normalised).
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_MASS, WISE_E_RANGE (a zero quaternion). */
 WISE_API wise_status wise_state_set_vector(wise_state *state, const double in[WISE_STATE_DIM]);
 
 /* Quaternion of Euler angles (eq. 2-17), with q0 >= 0. Errors: WISE_E_NULL, WISE_E_NONFINITE. */

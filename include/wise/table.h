@@ -106,7 +106,7 @@ WISE_API wise_status wise_csv_record(const wise_csv *csv, const char *name, doub
 WISE_API wise_status wise_table_from_csv(const wise_csv *csv, size_t column, wise_table **out,
                                          wise_error_info *err);
 
-/* wise_csv_load and wise_table_from_csv in one call. */
+/* wise_csv_load and wise_table_from_csv in one call. Errors: as those two. */
 WISE_API wise_status wise_table_load_csv(const char *path, size_t column, wise_table **out,
                                          wise_error_info *err);
 

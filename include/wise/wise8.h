@@ -53,7 +53,8 @@ WISE_API wise_status wise_wise8_craft_def(wise_craft_def *out);
  * WISE_E_ARGUMENT, WISE_E_NOMEM. */
 WISE_API wise_status wise_wise8_aero(int rates, wise_model *out);
 
-/* The WiSE-8's stability and control derivatives (Table D.4), in SI (1/rad, 1/(rad/s)). */
+/* The WiSE-8's stability and control derivatives (Table D.4), in SI (1/rad, 1/(rad/s)).
+ * Errors: WISE_E_NULL. */
 WISE_API wise_status wise_wise8_derivatives(wise_aero_derivatives *out);
 
 /* The WiSE-8's propeller alone, with the given wise_thrust_law. Errors as wise_wise8_aero. */
