@@ -48,5 +48,7 @@ if [ "$(cat "$dir/out.x3d")" != "keep me too" ]; then echo "check-cli: an existi
 expect 2 "name the same file" "$wise" run "$dir/mine.scn" --out "$dir/same" --x3d "$dir/same"
 expect 0 "3-D replay: $dir/out.x3d" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d" --force
 if ! grep -q "<OrientationInterpolator DEF='attitude'" "$dir/out.x3d"; then echo "check-cli: --x3d did not write the scene"; fails=$((fails + 1)); fi
+expect 2 "$dir/no/such.csv: cannot be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
+expect 2 "$dir/no/such.x3d: cannot be written" "$wise" run "$dir/mine.scn" --x3d "$dir/no/such.x3d"
 [ "$fails" -eq 0 ] || exit 1
-echo "check-cli: 27 command lines behave as documented"
+echo "check-cli: 29 command lines behave as documented"

@@ -87,6 +87,7 @@ int cmd_run(int argc, char **argv)
     }
     if (x3d && (st = wise_sink_x3d(x3d, force, &replay)) != WISE_OK) {
         if (st == WISE_E_EXISTS) fprintf(stderr, "wise run: %s (or %s.part) exists; not replacing it (add --force to)\n", x3d, x3d);
+        else if (st == WISE_E_IO) fprintf(stderr, "wise run: %s: cannot be written (does its folder exist?)\n", x3d);
         else fprintf(stderr, "wise run: %s: %s\n", x3d, wise_status_str(st));
         wise_scenario_destroy(sc);
         return 2;
@@ -95,6 +96,11 @@ int cmd_run(int argc, char **argv)
     wise_sink_close(&replay);
     if (st == WISE_E_EXISTS) {
         fprintf(stderr, "wise run: %s (or %s.part) exists; not replacing it (add --force to)\n", out, out);
+        wise_scenario_destroy(sc);
+        return 2;
+    }
+    if (st == WISE_E_IO && out) {
+        fprintf(stderr, "wise run: %s: cannot be written (does its folder exist?)\n", out);
         wise_scenario_destroy(sc);
         return 2;
     }
