@@ -52,14 +52,14 @@ TEST_SRC := $(sort $(wildcard tests/test_*.c))
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 BENCH_SRC := $(sort $(wildcard bench/*.c))
 BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
-EXAMPLES := $(BUILD)/examples/link_and_step
+EXAMPLES := $(BUILD)/examples/link_and_step $(BUILD)/examples/swap_model
 CLI_SRC := $(sort $(wildcard src/cli/*.c))
 CLI := $(BUILD)/wise
 
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: all lib examples check test-run datagen-check cli-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: all lib examples check test-run datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -149,7 +149,8 @@ check: deps-test
 	$(MAKE) --no-print-directory test-run
 	@echo "== the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer"
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
-	$(MAKE) --no-print-directory datagen-check cli-check python-check header-check symbols-check install-check abi-check
+	$(MAKE) --no-print-directory datagen-check cli-check examples-check python-check header-check symbols-check \
+	  install-check abi-check
 	@echo "== all checks passed"
 
 # The data generator refuses malformed files with file, line and reason.
@@ -167,6 +168,16 @@ python-check: $(BUILD)/libwise.so
 # The wise program: help, bad input, output files.
 cli-check: $(CLI)
 	@sh tests/check_cli.sh $(CLI)
+
+# The examples run to the end, and the swapped-in propeller trims and holds the thesis' cruise.
+examples-check: $(EXAMPLES)
+	@./$(BUILD)/examples/link_and_step >/dev/null
+	@./$(BUILD)/examples/swap_model > $(BUILD)/examples/swap_model.out
+	@grep -q "^cruise trim on the disc" $(BUILD)/examples/swap_model.out && \
+	  awk '/^after 20 s:/ { dv = $$5 - 40; dh = $$9; ok = (dv * dv < 1e-4 && dh * dh < 1e-4) } \
+	       END { exit !ok }' $(BUILD)/examples/swap_model.out || \
+	  { echo "examples-check: swap_model did not trim and hold the cruise:"; cat $(BUILD)/examples/swap_model.out; exit 1; }
+	@echo "examples-check: link_and_step and swap_model run; the swapped propeller holds the cruise"
 
 # Every public header compiles on its own, as C11 and as C++.
 header-check:
