@@ -211,7 +211,8 @@ abi-baseline: $(BUILD)/libwise.so
 # Benchmarks link the static library with malloc wrapped, to count what a step allocates.
 $(BUILD)/bench/%: bench/%.c bench/bench.h $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $< -o $@ $(ALL_LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc \
+	@$(if $(V),:,echo "  BENCH   $@")
+	$(Q)$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $< -o $@ $(ALL_LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc \
 	    $(STATIC) -lm
 
 bench: $(BENCH_BIN)

@@ -25,6 +25,10 @@ struct wise_hull {
     wisei_planing_surface planing[2]; /* forebody, afterbody */
 };
 
+/* Nonzero when the hull's bounding box, with the CG at pos (NED) and attitude C (C_bh), lies
+ * wholly above the water: the common case in flight, decided in a dozen multiplications. */
+int wisei_hull_dry(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C);
+
 /* Creates the hull struct from a validated-to-be mesh (copies the arrays). */
 wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const int *s, size_t nt,
                                  wise_hull **out);

@@ -70,6 +70,14 @@ static void clip_triangle(sums *s, const wise_vec3 *t, int surf, const wise_mat3
     for (k = 1; k + 1 < n; k++) add_triangle(s, poly[0], poly[k], poly[k + 1], surf, C, zc);
 }
 
+int wisei_hull_dry(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C)
+{
+    const wise_vec3 *c = &h->box_centre, *e = &h->box_half;
+    double zmax = pos.z + C->m[0][2] * c->x + C->m[1][2] * c->y + C->m[2][2] * c->z + fabs(C->m[0][2]) * e->x +
+                  fabs(C->m[1][2]) * e->y + fabs(C->m[2][2]) * e->z;
+    return zmax < 0.0;
+}
+
 wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, wise_immersion *out)
 {
     sums s;
@@ -80,16 +88,10 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
     n = out->size;
     if (!wisei_size_ok(n, sizeof(wise_immersion), sizeof(wise_immersion))) return WISE_E_SIZE;
     if (!v3_finite(pos) || !wisei_all_finite(&C->m[0][0], 9)) return WISE_E_NONFINITE;
-    /* the bounding box wholly above the water: dry (the common case in flight) */
-    {
-        const wise_vec3 *c = &h->box_centre, *e = &h->box_half;
-        double zmax = pos.z + C->m[0][2] * c->x + C->m[1][2] * c->y + C->m[2][2] * c->z +
-                      fabs(C->m[0][2]) * e->x + fabs(C->m[1][2]) * e->y + fabs(C->m[2][2]) * e->z;
-        if (zmax < 0.0) {
-            memset(out, 0, n);
-            out->size = n;
-            return WISE_OK;
-        }
+    if (wisei_hull_dry(h, pos, C)) {
+        memset(out, 0, n);
+        out->size = n;
+        return WISE_OK;
     }
     memset(&s, 0, sizeof s);
     for (k = 0; k < WISE_SURFACE_COUNT; k++) {

@@ -1,6 +1,7 @@
 /* The hull hydrodynamics model: the mesh's immersion at every evaluation, full 3-D. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "hydro.h"
 #include "hull.h"
 #include "core/internal.h"
@@ -80,6 +81,10 @@ static wise_status hull_wrench(void *ctx, const wise_condition *c, wise_wrench *
         !wisei_all_finite(&c->rates_body.x, 3) || !wisei_all_finite(&c->dcm.m[0][0], 9) ||
         !isfinite(c->mass) || !isfinite(c->g))
         return WISE_E_NONFINITE;
+    if (wisei_hull_dry(h->hull, c->pos_ned, &c->dcm)) { /* in flight: nothing to immerse */
+        memset(out, 0, sizeof *out);
+        return WISE_OK;
+    }
     st = wisei_hull_geometry(h->hull, c, &g);
     if (st != WISE_OK) return st;
     wisei_hydro_forces(&h->def, c, &g, out);
