@@ -158,8 +158,9 @@ datagen-check: $(DATAGEN)
 	@sh tests/check_datagen.sh $(DATAGEN) data/wise8
 
 # The Python binding's tests, against the library just built (standard library only; the numpy
-# parts run when numpy is there).
-PYTHON ?= python3
+# and plot parts run when numpy and matplotlib are there). Debian's python3-numpy and
+# python3-matplotlib serve /usr/bin/python3, which a python3 earlier on PATH may not see.
+PYTHON ?= $(if $(wildcard /usr/bin/python3),/usr/bin/python3,python3)
 python-check: $(BUILD)/libwise.so
 	@if command -v $(PYTHON) >/dev/null 2>&1; then \
 	  WISE_LIBRARY=$(CURDIR)/$(SHARED) $(PYTHON) -m unittest discover -s bindings/python/tests; \
