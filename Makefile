@@ -60,7 +60,7 @@ CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
 .PHONY: all lib examples check test-run datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
-        abi-baseline bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
+        abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
 all: lib examples $(CLI)
@@ -199,6 +199,17 @@ install-check: lib
 	@rm -rf $(BUILD)/stage
 	@$(MAKE) --no-print-directory install DESTDIR=$(CURDIR)/$(BUILD)/stage PREFIX=/usr/local >/dev/null
 	@sh tests/check_install.sh $(CURDIR)/$(BUILD)/stage /usr/local examples/link_and_step.c $(BUILD)/stage-example
+	@PYDIR=$$($(MAKE) --no-print-directory -s print-pydir PREFIX=/usr/local); \
+	  if [ -n "$$PYDIR" ]; then \
+	    v=$$(cd / && WISE_LIBRARY=$(CURDIR)/$(BUILD)/stage/usr/local/lib/libwise.so.$(MAJOR) \
+	         PYTHONPATH=$(CURDIR)/$(BUILD)/stage$$PYDIR $(PYTHON) -c "import wise; print(wise.version())") && \
+	    grep -q "LIBDIR = \"/usr/local/lib\"" $(CURDIR)/$(BUILD)/stage$$PYDIR/wise/_install.py && \
+	    echo "install-check: the Python package in $$PYDIR imports: wise.version() = $$v" || \
+	    { echo "install-check: the installed Python package does not import"; exit 1; }; \
+	  fi
+
+print-pydir:
+	@echo "$(PYDIR)"
 
 # The ABI against the committed baseline (abi/libwise.abi); only incompatible changes fail.
 abi-check: $(BUILD)/libwise.so
@@ -241,9 +252,12 @@ run: $(CLI)
 # --- install ---------------------------------------------------------------------------------
 install: install-lib install-headers install-pc install-bin install-python
 
-# The Python package, where this Python looks for site packages under PREFIX; it is told where
-# the library went.
-PYDIR ?= $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_path("purelib", vars={"base": "$(PREFIX)", "platbase": "$(PREFIX)"}))' 2>/dev/null)
+# The Python package: into the first of this Python's site folders under PREFIX (Debian's
+# /usr/local/lib/python3.X/dist-packages for /usr/bin/python3), else the standard prefix layout;
+# it is told where the library went.
+PYDIR ?= $(shell $(PYTHON) -c 'import site, sysconfig; p = "$(PREFIX)".rstrip("/"); \
+  c = [d for d in site.getsitepackages() if d.startswith(p + "/")]; \
+  print(c[0] if c else sysconfig.get_path("purelib", "posix_prefix", vars={"base": p, "platbase": p}))' 2>/dev/null)
 install-python:
 	@if [ -z "$(PYDIR)" ]; then echo "install-python: $(PYTHON) not found; the Python package is not installed"; exit 0; fi; \
 	install -d $(DESTDIR)$(PYDIR)/wise && \
