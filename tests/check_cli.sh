@@ -4,6 +4,7 @@
 # Usage: check_cli.sh WISE
 set -u
 wise=$1
+x3d_note=
 dir=$(mktemp -d "${TMPDIR:-/tmp}/wise-cli.XXXXXX")
 trap 'rm -rf "$dir"' EXIT
 fails=0
@@ -48,7 +49,13 @@ if [ "$(cat "$dir/out.x3d")" != "keep me too" ]; then echo "check-cli: an existi
 expect 2 "name the same file" "$wise" run "$dir/mine.scn" --out "$dir/same" --x3d "$dir/same"
 expect 0 "3-D replay: $dir/out.x3d" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d" --force
 if ! grep -q "<OrientationInterpolator DEF='attitude'" "$dir/out.x3d"; then echo "check-cli: --x3d did not write the scene"; fails=$((fails + 1)); fi
+# A real X3D browser reads the scene without a warning (Debian's view3dscene ships tovrmlx3d).
+if command -v tovrmlx3d >/dev/null 2>&1; then
+    if ! tovrmlx3d "$dir/out.x3d" > /dev/null 2> "$dir/x3d.err" || [ -s "$dir/x3d.err" ]; then
+        echo "check-cli: tovrmlx3d does not read the scene cleanly:"; cat "$dir/x3d.err"; fails=$((fails + 1))
+    else x3d_note="; tovrmlx3d reads the 3-D replay without a warning"; fi
+else x3d_note="; tovrmlx3d (Debian: view3dscene) not installed, the 3-D replay not read by a browser"; fi
 expect 2 "$dir/no/such.csv: cannot be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
 expect 2 "$dir/no/such.x3d: cannot be written" "$wise" run "$dir/mine.scn" --x3d "$dir/no/such.x3d"
 [ "$fails" -eq 0 ] || exit 1
-echo "check-cli: 29 command lines behave as documented"
+echo "check-cli: 29 command lines behave as documented${x3d_note}"
