@@ -91,8 +91,9 @@ static void box(FILE *f, wise_vec3 c, wise_vec3 size, const char *colour)
 static void viewpoint(FILE *f, const char *name, wise_vec3 body, double yaw)
 {
     wise_vec3 p = to_x3d(body);
-    fprintf(f, "      <Viewpoint description='%s' position='%.2f %.2f %.2f' orientation='0 1 0 %.4f'/>\n", name, p.x, p.y,
-            p.z, yaw);
+    /* DEF and description both: viewers pick a viewpoint by either */
+    fprintf(f, "      <Viewpoint DEF='%s' description='%s' position='%.2f %.2f %.2f' orientation='0 1 0 %.4f'/>\n",
+            name, name, p.x, p.y, p.z, yaw);
 }
 
 static void write_scene(FILE *f, const x3d *s)
@@ -107,9 +108,11 @@ static void write_scene(FILE *f, const x3d *s)
     fprintf(f, "<?xml version='1.0' encoding='UTF-8'?>\n"
                "<!DOCTYPE X3D PUBLIC 'ISO//Web3D//DTD X3D 3.3//EN' 'http://www.web3d.org/specifications/x3d-3.3.dtd'>\n"
                "<X3D profile='Interchange' version='3.3'>\n  <head><meta name='generator' content='libwise %s'/></head>\n"
-               "  <Scene>\n    <Background skyColor='0.55 0.7 0.9'/>\n",
+               "  <Scene>\n    <Background skyColor='0.55 0.7 0.9'/>\n"
+               "    <NavigationInfo headlight='true' type='\"EXAMINE\" \"ANY\"'/>\n"
+               "    <DirectionalLight direction='0.3 -1 0.2' intensity='0.8'/>\n",
             wise_version_string());
-    fprintf(f, "    <Transform translation='%.1f 0 %.1f'><Shape><Appearance><Material diffuseColor='0.1 0.3 0.5'/>"
+    fprintf(f, "    <Transform translation='%.1f 0 %.1f'><Shape><Appearance><Material diffuseColor='0.1 0.3 0.5' emissiveColor='0.05 0.15 0.25'/>"
                "</Appearance><Box size='4000 0.02 4000'/></Shape></Transform>\n", cx, cz);
     fprintf(f, "    <TimeSensor DEF='clock' cycleInterval='%.3f' loop='true'/>\n", T);
     fprintf(f, "    <PositionInterpolator DEF='path' key='");
