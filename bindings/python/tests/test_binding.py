@@ -209,6 +209,44 @@ class TestModels(unittest.TestCase):
         with self.assertRaises(wise.WiseError):
             prop.eval(wise.condition(controls={"power": 1.5}))
 
+    def test_table_models_built_from_python(self):
+        # the WiSE-8's own tables and derivatives, assembled from Python, give the built-in model
+        mine = wise.BuiltinModel.aero_tables(wise.Table.wise8("aero_cl"), wise.Table.wise8("aero_cd"),
+                                             wise.Table.wise8("aero_cm"), 64.0, 6.35, 11.3,
+                                             derivatives=wise.wise8_derivatives())
+        ref = wise.BuiltinModel.wise8_aero()
+        cond = wise.condition(airspeed=35.0, alpha=wise.deg(3), beta=wise.deg(2), height=0.8,
+                              controls={"elevator": wise.deg(-3), "aileron": wise.deg(1), "rudder": wise.deg(2)})
+        a, b = mine.eval(cond), ref.eval(cond)
+        for x, y in zip(a[0] + a[1], b[0] + b[1]):
+            self.assertAlmostEqual(x, y, delta=1e-9 * max(1.0, abs(y)))
+        with self.assertRaises(ValueError):
+            wise.BuiltinModel.aero_tables(wise.Table.wise8("aero_cl"), wise.Table.wise8("aero_cd"),
+                                          wise.Table.wise8("aero_cm"), 64.0, 6.35, 11.3, derivatives={"cmqq": 1})
+        with self.assertRaises(wise.WiseError) as e:
+            wise.BuiltinModel.aero_tables(wise.Table.line([0, 1], [0, 1]), wise.Table.wise8("aero_cd"),
+                                          wise.Table.wise8("aero_cm"), 64.0, 6.35, 11.3)
+        self.assertEqual(e.exception.name, "WISE_E_ARGUMENT")  # CL must be 2-D
+        # eq. 2-41 and a fuel table, from Python
+        fuel = wise.Table.line([0.0, 1.0], [0.0, 0.02])
+        prop = wise.BuiltinModel.propeller(1e5, fuel=fuel, eta_p=0.8, v_static=20.0, thrust_arm=0.5)
+        (t, _, _), (_, m, _), ff = prop.eval(wise.condition(airspeed=40.0, controls={"power": 0.5}))
+        self.assertAlmostEqual(t, 0.8 * 0.5e5 / 40.0, places=9)
+        self.assertAlmostEqual(m, -0.5 * t, places=9)
+        self.assertAlmostEqual(ff, 0.01, places=12)
+        (t, _, _), _, _ = prop.eval(wise.condition(airspeed=5.0, controls={"power": 0.5}))
+        self.assertAlmostEqual(t, 0.8 * 0.5e5 / 20.0, places=9)  # below Vs: static thrust
+        with self.assertRaises(wise.WiseError) as e:
+            wise.BuiltinModel.propeller(-1.0)
+        self.assertEqual(e.exception.name, "WISE_E_RANGE")
+        craft = wise.Craft.create(mass=100.0)
+        craft.set_model("prop", prop)
+        craft.set_model("aero", mine)
+        s = craft.state()
+        s.vel_body = (40.0, 0.0, 0.0)
+        s.controls = {"power": 0.5}
+        self.assertAlmostEqual(s.forces(craft)["prop"][0][0], 1000.0, places=9)
+
     def test_python_model_alone(self):
         (fx, _, _), _, _ = Push(7.0).eval(wise.condition())
         self.assertEqual(fx, 7.0)

@@ -408,3 +408,20 @@ _proto("wise_savitsky_cl0_from_clbeta", c_int, c_double, c_double, P(c_double))
 _proto("wise_savitsky_lambda", c_int, c_double, c_double, c_double, P(c_double))
 _proto("wise_savitsky_centre", c_int, c_double, c_double, P(c_double))
 _proto("wise_wise8_derivatives", c_int, P(AeroDerivatives))
+
+
+class AeroTablesDef(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("cl", c_void_p), ("cd", c_void_p), ("cm", c_void_p),
+                ("derivatives", AeroDerivatives), ("wing_area", c_double), ("chord", c_double), ("span", c_double),
+                ("rates", c_int)]
+
+
+class PropellerDef(ctypes.Structure):
+    _fields_ = [("size", c_size_t), ("law", c_int), ("thrust", c_void_p), ("fuel", c_void_p),
+                ("power_max", c_double), ("eta_p", c_double), ("v_static", c_double), ("thrust_arm", c_double)]
+
+
+_proto("wise_aero_tables_def_default", AeroTablesDef)
+_proto("wise_model_aero_tables", c_int, P(AeroTablesDef), P(Model))
+_proto("wise_propeller_def_default", PropellerDef)
+_proto("wise_model_propeller", c_int, P(PropellerDef), P(Model))

@@ -107,6 +107,37 @@ class BuiltinModel:
     def gravity(cls):
         return cls(L.lib.wise_model_gravity())
 
+    @classmethod
+    def aero_tables(cls, cl, cd, cm, wing_area, chord, span, derivatives=None, rates="per-rad-s"):
+        """Table aerodynamics (eqs. 2-33 to 2-35) from 2-D wise.Table objects of CL, CD and Cm by
+        (alpha rad, H m), the reference geometry (m^2, m, m) and a dict of derivatives named as
+        wise8_derivatives() gives them (SI; missing ones 0). The model copies the tables."""
+        d = L.lib.wise_aero_tables_def_default()
+        d.cl, d.cd, d.cm = cl._h, cd._h, cm._h
+        for name, v in (derivatives or {}).items():
+            if name not in L.AERO_DERIVATIVES:
+                raise ValueError("unknown derivative '%s'" % name)
+            setattr(d.derivatives, name, v)
+        d.wing_area, d.chord, d.span = wing_area, chord, span
+        d.rates = {"per-rad-s": 0, "nondimensional": 1}[rates]
+        t = L.Model()
+        check(L.lib.wise_model_aero_tables(ctypes.byref(d), ctypes.byref(t)), "aero tables")
+        return cls(t)
+
+    @classmethod
+    def propeller(cls, power_max, thrust=None, fuel=None, eta_p=0.8, v_static=1.0, thrust_arm=0.0):
+        """A propeller: with thrust (a 2-D wise.Table of T N by (V m/s, Pav W)) the table law,
+        else eq. 2-41 with eta_p and v_static (m/s); power_max in W, fuel an optional 1-D table of
+        kg/s by power setting, thrust_arm the thrust line's height above the CG (m)."""
+        d = L.lib.wise_propeller_def_default()
+        d.law = 0 if thrust is not None else 1
+        d.thrust = thrust._h if thrust is not None else None
+        d.fuel = fuel._h if fuel is not None else None
+        d.power_max, d.eta_p, d.v_static, d.thrust_arm = power_max, eta_p, v_static, thrust_arm
+        t = L.Model()
+        check(L.lib.wise_model_propeller(ctypes.byref(d), ctypes.byref(t)), "propeller")
+        return cls(t)
+
     def eval(self, cond):
         """(force, moment, fuel_flow) of this model alone for a condition."""
         if not self._owned:
