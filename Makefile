@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: all lib examples check test-run datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -140,7 +140,7 @@ deps-test:
 $(BUILD)/tests/%: tests/%.c tests/testutil.h $(STATIC) | deps-test
 	@mkdir -p $(@D)
 	@$(if $(V),:,echo "  TEST    $@")
-	$(Q)$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
+	$(Q)$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L -pthread $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
 
 test-run: $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; ./$$t; done
@@ -149,9 +149,23 @@ check: deps-test
 	$(MAKE) --no-print-directory test-run
 	@echo "== the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer"
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
-	$(MAKE) --no-print-directory datagen-check cli-check examples-check python-check header-check symbols-check \
-	  install-check abi-check
+	$(MAKE) --no-print-directory tsan-check datagen-check cli-check examples-check python-check header-check \
+	  symbols-check install-check abi-check
 	@echo "== all checks passed"
+
+# The threads test again under ThreadSanitizer: one craft shared by states stepping on four
+# threads, and whole scenarios in parallel, must show no data race. Skipped, saying so, where
+# the sanitizer cannot run at all (some kernels' address-space layouts).
+tsan-check: deps-test
+	@mkdir -p $(BUILD)/tsan
+	@printf 'int main(void) { return 0; }\n' > $(BUILD)/tsan/probe.c
+	@if $(CC) -fsanitize=thread $(BUILD)/tsan/probe.c -o $(BUILD)/tsan/probe 2>/dev/null && $(BUILD)/tsan/probe; then \
+	  $(MAKE) --no-print-directory BUILD=$(BUILD)/tsan SANITIZE=1 SANITIZERS="-fsanitize=thread" OPT="-O1 -g" \
+	    $(BUILD)/tsan/tests/test_threads >/dev/null && \
+	  TSAN_OPTIONS=halt_on_error=1 ./$(BUILD)/tsan/tests/test_threads >$(BUILD)/tsan/test_threads.log 2>&1 && \
+	  echo "tsan-check: no data race with one craft on four threads, nor with scenarios in parallel" || \
+	  { cat $(BUILD)/tsan/test_threads.log; echo "tsan-check: failed"; exit 1; }; \
+	else echo "tsan-check: ThreadSanitizer cannot run here; skipped"; fi
 
 # The data generator refuses malformed files with file, line and reason.
 datagen-check: $(DATAGEN)

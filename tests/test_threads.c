@@ -1,0 +1,116 @@
+/* One craft, many states, many threads: the craft is read-only while states step on it and the
+ * library keeps no mutable global state, so each thread's run is bit-identical to the same run
+ * alone. Checked for the WiSE-8 on the water (every slot busy, the hull clipped at each step)
+ * and for whole shipped scenarios, which build their own craft from the compiled-in data. */
+#include "testutil.h"
+#include <pthread.h>
+
+#define NTHREADS 4
+
+typedef struct job {
+    const wise_craft *craft;
+    double dt;
+    double y[WISE_STATE_DIM];
+    wise_status st;
+} job;
+
+/* From rest at full power for 3 s, with the elevator and rudder moving so that every term works. */
+static wise_status fly(const wise_craft *craft, double dt, double y[WISE_STATE_DIM])
+{
+    wise_state *s = NULL;
+    wise_status st = wise_state_create(craft, &s);
+    int i, n = (int)(3.0 / dt + 0.5);
+    if (st != WISE_OK) return st;
+    for (i = 0; i < n && st == WISE_OK; i++) {
+        double t = i * dt;
+        wise_controls u = {-0.1 * sin(t), 0.02 * cos(2 * t), 0.05 * sin(3 * t), 1.0};
+        if ((st = wise_state_set_controls(s, u)) == WISE_OK) st = wise_step(craft, s, dt);
+    }
+    if (st == WISE_OK) st = wise_state_get_vector(s, y);
+    wise_state_destroy(s);
+    return st;
+}
+
+static void *fly_job(void *arg)
+{
+    job *j = (job *)arg;
+    j->st = fly(j->craft, j->dt, j->y);
+    return NULL;
+}
+
+static void test_shared_craft(void **state)
+{
+    wise_craft *c = NULL;
+    pthread_t th[NTHREADS];
+    job jobs[NTHREADS], ref;
+    int i;
+    (void)state;
+    assert_ok(wise_wise8_create(NULL, &c));
+    ref.craft = c;
+    ref.dt = 1e-3;
+    assert_ok(fly(c, ref.dt, ref.y));
+    assert_true(ref.y[3] > 1.0); /* it did move off */
+    for (i = 0; i < NTHREADS; i++) {
+        jobs[i].craft = c;
+        jobs[i].dt = 1e-3;
+        assert_int_equal(pthread_create(&th[i], NULL, fly_job, &jobs[i]), 0);
+    }
+    for (i = 0; i < NTHREADS; i++) {
+        assert_int_equal(pthread_join(th[i], NULL), 0);
+        assert_ok(jobs[i].st);
+        assert_memory_equal(jobs[i].y, ref.y, sizeof ref.y);
+    }
+    wise_craft_destroy(c);
+}
+
+typedef struct scenario_job {
+    const char *name;
+    wise_summary sum;
+    wise_status st;
+} scenario_job;
+
+static void *scenario_thread(void *arg)
+{
+    scenario_job *j = (scenario_job *)arg;
+    wise_scenario *sc = NULL;
+    j->sum = wise_summary_default();
+    j->st = wise_scenario_builtin(j->name, &sc);
+    if (j->st == WISE_OK) j->st = wise_scenario_run(sc, NULL, 0, NULL, &j->sum);
+    wise_scenario_destroy(sc);
+    return NULL;
+}
+
+static void test_scenarios_in_parallel(void **state)
+{
+    static const char *const names[NTHREADS] = {"cruise", "turn", "cruise", "turn-open-loop"};
+    pthread_t th[NTHREADS];
+    scenario_job jobs[NTHREADS], ref;
+    int i;
+    size_t k;
+    (void)state;
+    for (i = 0; i < NTHREADS; i++) {
+        jobs[i].name = names[i];
+        assert_int_equal(pthread_create(&th[i], NULL, scenario_thread, &jobs[i]), 0);
+    }
+    for (i = 0; i < NTHREADS; i++) assert_int_equal(pthread_join(th[i], NULL), 0);
+    for (i = 0; i < NTHREADS; i++) {
+        ref.name = names[i];
+        scenario_thread(&ref);
+        assert_ok(jobs[i].st);
+        assert_ok(ref.st);
+        assert_int_equal(jobs[i].sum.count, ref.sum.count);
+        for (k = 0; k < ref.sum.count; k++) {
+            assert_string_equal(jobs[i].sum.line[k].label, ref.sum.line[k].label);
+            assert_memory_equal(&jobs[i].sum.line[k].value, &ref.sum.line[k].value, sizeof(double));
+        }
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_shared_craft),
+        cmocka_unit_test(test_scenarios_in_parallel),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
