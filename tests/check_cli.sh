@@ -36,6 +36,8 @@ expect 2 "neither a shipped case" "$wise" run hovercraft
 expect 2 "cannot open the file" "$wise" run "$dir/missing.scn"
 printf '[run]\nend = 10\n[schedule]\nelevator = step 0:0 5:1 3:2\n' > "$dir/bad.scn"
 expect 2 "bad.scn:4: the times of 'elevator' must increase" "$wise" run "$dir/bad.scn"
+printf '[craft]\nthrust = vp\nthrust = esdu\n' > "$dir/dup.scn"
+expect 2 "dup.scn:3: 'thrust' in [craft] is already given on line 2" "$wise" run "$dir/dup.scn"
 printf '[run]\nname = mine\nend = 1\n[initial]\nkind = trim\nspeed = 40\nheight = 1.7\n' > "$dir/mine.scn"
 expect 0 "end time: 1.00 s" "$wise" run "$dir/mine.scn"
 echo "keep me" > "$dir/out.csv"
@@ -58,4 +60,4 @@ else x3d_note="; tovrmlx3d (Debian: view3dscene) not installed, the 3-D replay n
 expect 2 "$dir/no/such.csv: cannot be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
 expect 2 "$dir/no/such.x3d: cannot be written" "$wise" run "$dir/mine.scn" --x3d "$dir/no/such.x3d"
 [ "$fails" -eq 0 ] || exit 1
-echo "check-cli: 29 command lines behave as documented${x3d_note}"
+echo "check-cli: 30 command lines behave as documented${x3d_note}"

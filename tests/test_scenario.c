@@ -37,6 +37,8 @@ static void test_reader_refusals(void **state)
     refused("[events]\nsplash = height 0 sideways\n", 2, "cannot be 'sideways'");
     refused("[initial]\nkind = trim\nturn_rate = 0\nspeed = 40\n[report]\nat = 1\n", 0, "needs turn_rate or bank");
     refused("[report]\ntip = 1 2\n", 2, "X Y Z");
+    refused("[craft]\nthrust = vp\n[run]\nend = 5\n[craft]\nthrust = esdu\n", 6, "'thrust' in [craft] is already given on line 2");
+    refused("[schedule]\nelevator = step 0:0\nelevator = step 0:1\n", 3, "already given on line 2");
     memset(longline, 'x', sizeof longline);
     longline[sizeof longline - 1] = '\0';
     refused(longline, 1, "longer than 512");

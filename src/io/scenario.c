@@ -13,6 +13,12 @@
 #define MAX_BYTES (64 * 1024)
 #define MAX_LINES 1000
 #define MAX_LINE 512
+#define MAX_KEYS 128 /* distinct keys in a file: a valid one has at most about 60 */
+
+typedef struct seen_key {
+    char name[96]; /* section.key */
+    long line;
+} seen_key;
 
 typedef struct reader {
     wise_scenario *s;
@@ -20,6 +26,8 @@ typedef struct reader {
     long line;
     wise_error_info *err;
     char section[32];
+    seen_key seen[MAX_KEYS];
+    int nseen;
 } reader;
 
 #define FAIL(...) wisei_fail(rd->err, WISE_E_PARSE, rd->source, rd->line, __VA_ARGS__)
@@ -301,6 +309,19 @@ static wise_status parse_line(reader *rd, char *line)
     if (!*k) return FAIL("a key is missing before '='");
     if (!*v) return FAIL("'%s' has no value", k);
     if (!rd->section[0]) return FAIL("'%s' comes before any [section]", k);
+    {
+        /* a key given twice is a mistake: which of the two was meant cannot be known */
+        char name[96];
+        int i;
+        snprintf(name, sizeof name, "%s.%.60s", rd->section, k);
+        for (i = 0; i < rd->nseen; i++)
+            if (strcmp(rd->seen[i].name, name) == 0)
+                return FAIL("'%s' in [%s] is already given on line %ld", k, rd->section, rd->seen[i].line);
+        if (rd->nseen == MAX_KEYS)
+            return wisei_fail(rd->err, WISE_E_LIMIT, rd->source, rd->line, "more than %d keys", MAX_KEYS);
+        strcpy(rd->seen[rd->nseen].name, name);
+        rd->seen[rd->nseen++].line = rd->line;
+    }
     if (strcmp(rd->section, "run") == 0) return key_run(rd, k, v);
     if (strcmp(rd->section, "craft") == 0) return key_craft(rd, k, v);
     if (strcmp(rd->section, "initial") == 0) return key_initial(rd, k, v);
