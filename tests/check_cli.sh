@@ -48,6 +48,9 @@ if ! head -1 "$dir/out.csv" | grep -q "time \[s\]"; then echo "check-cli: --forc
 echo "keep me too" > "$dir/out.x3d"
 expect 2 "out.x3d (or $dir/out.x3d.part) exists" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d"
 if [ "$(cat "$dir/out.x3d")" != "keep me too" ]; then echo "check-cli: an existing replay file was changed"; fails=$((fails + 1)); fi
+cp "$dir/mine.scn" "$dir/keep.scn"
+expect 2 "is the scenario file itself" "$wise" run "$dir/keep.scn" --out "$dir/./keep.scn" --force
+if ! cmp -s "$dir/mine.scn" "$dir/keep.scn"; then echo "check-cli: the scenario file was written over"; fails=$((fails + 1)); fi
 expect 2 "name the same file" "$wise" run "$dir/mine.scn" --out "$dir/same" --x3d "$dir/same"
 expect 0 "3-D replay: $dir/out.x3d" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d" --force
 if ! grep -q "<OrientationInterpolator DEF='attitude'" "$dir/out.x3d"; then echo "check-cli: --x3d did not write the scene"; fails=$((fails + 1)); fi
@@ -60,4 +63,4 @@ else x3d_note="; tovrmlx3d (Debian: view3dscene) not installed, the 3-D replay n
 expect 2 "$dir/no/such.csv: cannot be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
 expect 2 "$dir/no/such.x3d: cannot be written" "$wise" run "$dir/mine.scn" --x3d "$dir/no/such.x3d"
 [ "$fails" -eq 0 ] || exit 1
-echo "check-cli: 30 command lines behave as documented${x3d_note}"
+echo "check-cli: 31 command lines behave as documented${x3d_note}"

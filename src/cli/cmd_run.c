@@ -1,4 +1,6 @@
 /* wise run: fly a shipped scenario or a scenario file, write its time history, print a summary. */
+#define _POSIX_C_SOURCE 200809L /* stat(): an output must not be the scenario file itself */
+#include <sys/stat.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -29,6 +31,13 @@ static void print_line(const wise_summary_line *l)
     else if (fabs(l->value) >= 100) printf("%s: %.1f %s\n", l->label, l->value, l->unit);
     else if (fabs(l->value) >= 1) printf("%s: %.2f %s\n", l->label, l->value, l->unit);
     else printf("%s: %.3g %s\n", l->label, l->value, l->unit);
+}
+
+/* Nonzero when both paths name one existing file (links and ./ included). */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return a && b && stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 static int is_builtin(const char *name)
@@ -65,8 +74,13 @@ int cmd_run(int argc, char **argv)
     out = cli_get(o, n, "out");
     x3d = cli_get(o, n, "x3d");
     force = cli_get(o, n, "force") != NULL;
-    if (out && x3d && strcmp(out, x3d) == 0) {
+    if (out && x3d && (strcmp(out, x3d) == 0 || same_file(out, x3d))) {
         fprintf(stderr, "wise run: --out and --x3d name the same file\n");
+        return 2;
+    }
+    if (same_file(out, pos[0]) || same_file(x3d, pos[0])) {
+        fprintf(stderr, "wise run: %s is the scenario file itself; not writing over it, even with --force\n",
+                same_file(out, pos[0]) ? out : x3d);
         return 2;
     }
     if (is_builtin(pos[0])) {
