@@ -15,24 +15,6 @@ static unsigned next(unsigned n)
     return (unsigned)(rng % n);
 }
 
-static char *slurp(const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf;
-    long len;
-    if (!f) fail_msg("cannot open %s (run the tests from the project's top folder)", path);
-    fseek(f, 0, SEEK_END);
-    len = ftell(f);
-    rewind(f);
-    buf = (char *)malloc((size_t)len + 1);
-    assert_non_null(buf);
-    assert_int_equal(fread(buf, 1, (size_t)len, f), (size_t)len);
-    fclose(f);
-    buf[len] = '\0';
-    *n = (size_t)len;
-    return buf;
-}
-
 /* One to four edits: a byte replaced (often by a character the grammar cares about), a span
  * deleted, a span repeated, or a number made extreme. out holds at least 2 n + 64 bytes. */
 static size_t mutate(const char *in, size_t n, char *out)
@@ -119,9 +101,11 @@ static void check_csv(const char *text, size_t n)
 
 static void fuzz_file(const char *path, void (*check)(const char *, size_t), int rounds)
 {
-    size_t n, m, cut;
-    char *text = slurp(path, &n), *buf = (char *)malloc(2 * n + 64);
+    size_t n = 0, m, cut;
+    char *text = test_read_file(path, &n), *buf;
     int i;
+    if (!text) fail_msg("cannot read %s (run the tests from the project's top folder)", path);
+    buf = (char *)malloc(2 * n + 64);
     assert_non_null(buf);
     check(text, n); /* the file itself */
     for (cut = 0; cut <= n; cut++) check(text, cut);

@@ -3,25 +3,6 @@
 #include "testutil.h"
 #include <unistd.h>
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    long n;
-    char *buf;
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    n = ftell(f);
-    rewind(f);
-    buf = (char *)malloc((size_t)n + 1);
-    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-        free(buf);
-        buf = NULL;
-    }
-    if (buf) buf[n] = '\0';
-    fclose(f);
-    return buf;
-}
-
 /* Reads count numbers of the keyValue attribute of the node named def. */
 static void key_values(const char *doc, const char *def, double *out, int count)
 {
@@ -78,7 +59,7 @@ static void test_axes(void **state)
         assert_ok(sink.write(sink.ctx, &r));
     }
     wise_sink_close(&sink);
-    doc = slurp(path);
+    doc = test_read_file(path, NULL);
     assert_non_null(doc);
     assert_non_null(strstr(doc, "<X3D profile='Interchange' version='3.3'>"));
     assert_non_null(strstr(doc, "</X3D>"));
@@ -124,13 +105,13 @@ static void test_file_rules(void **state)
     fputs("precious\n", f);
     fclose(f);
     assert_status(wise_sink_x3d(path, 0, &sink), WISE_E_EXISTS);
-    doc = slurp(path);
+    doc = test_read_file(path, NULL);
     assert_string_equal(doc, "precious\n");
     free(doc);
     /* a sink closed without records leaves the file as it was, even when allowed to replace it */
     assert_ok(wise_sink_x3d(path, 1, &sink));
     wise_sink_close(&sink);
-    doc = slurp(path);
+    doc = test_read_file(path, NULL);
     assert_string_equal(doc, "precious\n");
     free(doc);
     remove(path);
@@ -141,7 +122,7 @@ static void test_file_rules(void **state)
     fclose(f);
     assert_status(wise_sink_x3d(path, 1, &sink), WISE_E_EXISTS);
     assert_status(wise_sink_csv(path, 1, &sink), WISE_E_EXISTS);
-    doc = slurp(part);
+    doc = test_read_file(part, NULL);
     assert_string_equal(doc, "mine\n");
     free(doc);
     remove(part);
@@ -188,7 +169,7 @@ static void test_flight(void **state)
     d.sink = &sink;
     assert_ok(wise_run(c, s, &d, &res));
     wise_sink_close(&sink);
-    doc = slurp(path);
+    doc = test_read_file(path, NULL);
     assert_non_null(doc);
     p = strstr(doc, "DEF='path' key='");
     assert_non_null(p);

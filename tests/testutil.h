@@ -75,4 +75,28 @@ static inline void rigid_invariants(const wise_inertia *in, wise_vec3 w, double 
     *energy = 0.5 * (w.x * hx + w.y * hy + w.z * hz);
 }
 
+/* A whole file as a new NUL-terminated string (its length into *n if not NULL), or NULL if it
+ * cannot be opened or read. */
+static inline char *test_read_file(const char *path, size_t *n)
+{
+    FILE *f = fopen(path, "rb");
+    long len;
+    char *buf;
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    len = ftell(f);
+    rewind(f);
+    buf = (char *)malloc((size_t)len + 1);
+    if (buf && fread(buf, 1, (size_t)len, f) != (size_t)len) {
+        free(buf);
+        buf = NULL;
+    }
+    fclose(f);
+    if (buf) {
+        buf[len] = '\0';
+        if (n) *n = (size_t)len;
+    }
+    return buf;
+}
+
 #endif

@@ -78,10 +78,12 @@ int cmd_run(int argc, char **argv)
         fprintf(stderr, "wise run: --out and --x3d name the same file\n");
         return 2;
     }
-    if (same_file(out, pos[0]) || same_file(x3d, pos[0])) {
-        fprintf(stderr, "wise run: %s is the scenario file itself; not writing over it, even with --force\n",
-                same_file(out, pos[0]) ? out : x3d);
-        return 2;
+    {
+        const char *over = same_file(out, pos[0]) ? out : same_file(x3d, pos[0]) ? x3d : NULL;
+        if (over) {
+            fprintf(stderr, "wise run: %s is the scenario file itself; not writing over it, even with --force\n", over);
+            return 2;
+        }
     }
     if (is_builtin(pos[0])) {
         st = wise_scenario_builtin(pos[0], &sc);

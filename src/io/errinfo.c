@@ -63,34 +63,44 @@ char *wisei_trim(char *s)
     return s;
 }
 
-wise_status wisei_part_open(const char *path, int overwrite, char **tmp, FILE **f)
+wise_status wisei_part_open(const char *path, int overwrite, wisei_part_file *pf)
 {
     FILE *probe;
     size_t n = strlen(path);
-    *tmp = NULL;
-    *f = NULL;
+    wise_status st;
+    memset(pf, 0, sizeof *pf);
     if (!overwrite && (probe = fopen(path, "r")) != NULL) {
         fclose(probe);
         return WISE_E_EXISTS;
     }
-    if (!(*tmp = (char *)malloc(n + 6))) return WISE_E_NOMEM;
-    memcpy(*tmp, path, n);
-    memcpy(*tmp + n, ".part", 6);
-    /* C11's "x": fails if the file exists, so two writers never share a .part */
-    if (!(*f = fopen(*tmp, "wx"))) {
-        wise_status st = (probe = fopen(*tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;
-        if (probe) fclose(probe);
-        free(*tmp);
-        *tmp = NULL;
-        return st;
+    if (!(pf->path = (char *)malloc(n + 1)) || !(pf->tmp = (char *)malloc(n + 6))) {
+        free(pf->path);
+        pf->path = NULL;
+        return WISE_E_NOMEM;
     }
-    return WISE_OK;
+    memcpy(pf->path, path, n + 1);
+    memcpy(pf->tmp, path, n);
+    memcpy(pf->tmp + n, ".part", 6);
+    /* C11's "x": fails if the file exists, so two writers never share a .part */
+    if ((pf->f = fopen(pf->tmp, "wx")) != NULL) return WISE_OK;
+    st = (probe = fopen(pf->tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;
+    if (probe) fclose(probe);
+    free(pf->path);
+    free(pf->tmp);
+    memset(pf, 0, sizeof *pf);
+    return st;
 }
 
-int wisei_part_finish(FILE *f, const char *tmp, const char *path, int ok)
+int wisei_part_finish(wisei_part_file *pf, int ok)
 {
-    if (fclose(f) != 0) ok = 0;
-    if (ok && rename(tmp, path) == 0) return 1;
-    remove(tmp);
-    return 0;
+    int written = 0;
+    if (pf->f) {
+        if (fclose(pf->f) != 0) ok = 0;
+        if (ok && rename(pf->tmp, pf->path) == 0) written = 1;
+        else remove(pf->tmp);
+    }
+    free(pf->path);
+    free(pf->tmp);
+    memset(pf, 0, sizeof *pf);
+    return written;
 }

@@ -9,19 +9,6 @@
 #define WISEI_PRINTF(a, b) __attribute__((format(printf, a, b)))
 #else
 #define WISEI_PRINTF(a, b)
-/* Strips blanks (and a CR) from both ends of s in place; returns the first non-blank. */
-char *wisei_trim(char *s);
-
-/* Every file writer's rules: refuses path if it exists (unless overwrite) and opens path.part
- * exclusively, so a file of the user's is never replaced before the writer succeeds and a
- * path.part already there is never clobbered. *tmp (path.part, to free) and *f on success.
- * Errors: WISE_E_EXISTS (path or path.part), WISE_E_IO, WISE_E_NOMEM. */
-wise_status wisei_part_open(const char *path, int overwrite, char **tmp, FILE **f);
-
-/* Closes f and, if ok and the close succeeds, renames tmp onto path; otherwise removes tmp.
- * Returns nonzero when path was written. */
-int wisei_part_finish(FILE *f, const char *tmp, const char *path, int ok);
-
 #endif
 
 /* Writes source, line and a printf-style message into err (if not NULL and its size is
@@ -37,14 +24,21 @@ wise_status wisei_read_file(const char *path, size_t max, char **text, size_t *l
 /* Strips blanks (and a CR) from both ends of s in place; returns the first non-blank. */
 char *wisei_trim(char *s);
 
+/* A file being written as path.part, renamed onto path when it is finished. */
+typedef struct wisei_part_file {
+    char *path, *tmp;
+    FILE *f; /* held from the open on, so that nothing else takes the name */
+} wisei_part_file;
+
 /* Every file writer's rules: refuses path if it exists (unless overwrite) and opens path.part
  * exclusively, so a file of the user's is never replaced before the writer succeeds and a
- * path.part already there is never clobbered. *tmp (path.part, to free) and *f on success.
- * Errors: WISE_E_EXISTS (path or path.part), WISE_E_IO, WISE_E_NOMEM. */
-wise_status wisei_part_open(const char *path, int overwrite, char **tmp, FILE **f);
+ * path.part already there is never clobbered. On failure *pf is left empty. Errors:
+ * WISE_E_EXISTS (path or path.part), WISE_E_IO, WISE_E_NOMEM. */
+wise_status wisei_part_open(const char *path, int overwrite, wisei_part_file *pf);
 
-/* Closes f and, if ok and the close succeeds, renames tmp onto path; otherwise removes tmp.
- * Returns nonzero when path was written. */
-int wisei_part_finish(FILE *f, const char *tmp, const char *path, int ok);
+/* Closes the file and, if ok and the close succeeds, renames it onto path, otherwise removes
+ * it; frees the names and empties *pf (an empty one is a no-op). Returns nonzero when path
+ * was written. */
+int wisei_part_finish(wisei_part_file *pf, int ok);
 
 #endif

@@ -81,8 +81,7 @@ wise_status wise_record_state(const wise_craft *craft, const wise_state *state, 
 /* ---- the CSV sink ------------------------------------------------------------------------ */
 
 typedef struct csv_sink {
-    FILE *f;
-    char *path, *tmp;
+    wisei_part_file out;
     int failed;
 } csv_sink;
 
@@ -104,7 +103,7 @@ static void write_header(FILE *f)
 static wise_status csv_write(void *ctx, const wise_record *r)
 {
     csv_sink *s = (csv_sink *)ctx;
-    FILE *f = s->f;
+    FILE *f = s->out.f;
     int i;
     fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", r->time, r->pos_ned.x, r->pos_ned.y,
             r->pos_ned.z, r->height, r->altitude, r->vel_body.x, r->vel_body.y, r->vel_body.z, r->airspeed);
@@ -130,30 +129,21 @@ static void csv_close(void *ctx)
 {
     csv_sink *s = (csv_sink *)ctx;
     if (!s) return;
-    if (s->f) wisei_part_finish(s->f, s->tmp, s->path, !s->failed);
-    free(s->path);
-    free(s->tmp);
+    wisei_part_finish(&s->out, !s->failed);
     free(s);
 }
 
 wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out)
 {
     csv_sink *s;
-    size_t n;
     wise_status st;
     if (!path || !out) return WISE_E_NULL;
-    n = strlen(path);
-    s = (csv_sink *)calloc(1, sizeof *s);
-    if (!s || !(s->path = (char *)malloc(n + 1))) {
+    if (!(s = (csv_sink *)calloc(1, sizeof *s))) return WISE_E_NOMEM;
+    if ((st = wisei_part_open(path, overwrite, &s->out)) != WISE_OK) {
         free(s);
-        return WISE_E_NOMEM;
-    }
-    memcpy(s->path, path, n + 1);
-    if ((st = wisei_part_open(path, overwrite, &s->tmp, &s->f)) != WISE_OK) {
-        csv_close(s);
         return st;
     }
-    write_header(s->f);
+    write_header(s->out.f);
     *out = wise_sink_default();
     out->ctx = s;
     out->write = csv_write;

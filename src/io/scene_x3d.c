@@ -17,8 +17,7 @@ typedef struct key {
 } key;
 
 typedef struct x3d {
-    char *path, *tmp;
-    FILE *f;        /* FILE.part, held from the start so that nothing else takes the name */
+    wisei_part_file out;
     key *k;
     size_t n, cap;
 } x3d;
@@ -154,31 +153,20 @@ static void x3d_close(void *ctx)
 {
     x3d *s = (x3d *)ctx;
     if (!s) return;
-    if (s->f) {
-        if (s->n >= 1) write_scene(s->f, s);
-        wisei_part_finish(s->f, s->tmp, s->path, s->n >= 1 && !ferror(s->f));
-    }
+    if (s->n >= 1) write_scene(s->out.f, s);
+    wisei_part_finish(&s->out, s->n >= 1 && !ferror(s->out.f));
     free(s->k);
-    free(s->path);
-    free(s->tmp);
     free(s);
 }
 
 wise_status wise_sink_x3d(const char *path, int overwrite, wise_sink *out)
 {
     x3d *s;
-    size_t n;
     wise_status st;
     if (!path || !out) return WISE_E_NULL;
-    n = strlen(path);
-    s = (x3d *)calloc(1, sizeof *s);
-    if (!s || !(s->path = (char *)malloc(n + 1))) {
+    if (!(s = (x3d *)calloc(1, sizeof *s))) return WISE_E_NOMEM;
+    if ((st = wisei_part_open(path, overwrite, &s->out)) != WISE_OK) {
         free(s);
-        return WISE_E_NOMEM;
-    }
-    memcpy(s->path, path, n + 1);
-    if ((st = wisei_part_open(path, overwrite, &s->tmp, &s->f)) != WISE_OK) {
-        x3d_close(s);
         return st;
     }
     *out = wise_sink_default();

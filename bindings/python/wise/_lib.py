@@ -4,6 +4,7 @@ import ctypes.util
 import os
 
 WISE_VERSION_MAJOR = 0  # the ABI this binding speaks
+WISE_E_MODEL = -9  # what a Python callback returns when it raises
 
 _here = os.path.dirname(os.path.abspath(__file__))
 

@@ -144,7 +144,7 @@ class _PythonAir:
             return 0
         except Exception as e:  # the library must never see a Python exception
             self.last_error = e
-            return -9  # WISE_E_MODEL
+            return L.WISE_E_MODEL
 
 
 class State:

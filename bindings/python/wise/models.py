@@ -4,7 +4,7 @@ import ctypes
 from . import _lib as L
 from .core import WiseError, check
 
-WISE_E_MODEL = -9
+WISE_E_MODEL = L.WISE_E_MODEL
 
 
 def condition(airspeed=0.0, alpha=0.0, beta=0.0, euler=(0.0, 0.0, 0.0), height=0.0, altitude=None, mass=1.0,
