@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: wasm web web-build web-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -262,6 +262,52 @@ hydro-tables: $(BUILD)/tools/hydrotables
 # The main job: the thesis' take-off, its summary and its time history.
 run: $(CLI)
 	./$(CLI) run takeoff --out $(BUILD)/takeoff.csv --force
+
+# --- WebAssembly and the live station (web/) -----------------------------------------------------
+# The same sources built by Debian's emscripten; its optimiser finds node-acorn only on NODE_PATH.
+EMCC ?= emcc
+EMCC_ENV := NODE_PATH=/usr/share/nodejs
+WEB := $(BUILD)/web
+WASM_JS := $(WEB)/js/libwise.mjs
+WASM_LAYOUT := $(WEB)/js/layout.mjs
+# Exported: every WISE_API function of the headers, and malloc/free for the binding's buffers.
+WASM_EXPORTS = $(shell sh tools/wasm_exports.sh include/wise)
+WASM_FLAGS := -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createWise -sALLOW_MEMORY_GROWTH=1 \
+  -sENVIRONMENT=web,worker -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8
+WEB_SRC := $(sort $(wildcard web/src/*.mjs web/src/*.js web/*.html web/*.css))
+FLIGHTS := takeoff cruise turn landing
+
+$(WASM_JS): $(LIB_SRC) $(GEN_C) $(GEN_SCN) $(wildcard include/wise/*.h src/*/*.h)
+	@mkdir -p $(@D)
+	@echo "  EMCC    $@"
+	$(Q)$(EMCC_ENV) $(EMCC) -std=c11 -O2 -ffp-contract=off -Iinclude -Isrc -I$(BUILD)/gen $(LIB_SRC) $(GEN_C) $(GEN_SCN) \
+	    -o $@ $(WASM_FLAGS) '-sEXPORTED_FUNCTIONS=[$(WASM_EXPORTS)]'
+
+$(WASM_LAYOUT): tools/jslayout.c $(wildcard include/wise/*.h)
+	@mkdir -p $(BUILD)/wasm $(@D)
+	@echo "  GEN     $@ (struct layouts for wasm32)"
+	$(Q)$(EMCC_ENV) $(EMCC) -std=c11 $(WARN) -Iinclude $< -sSINGLE_FILE=1 -o $(BUILD)/wasm/jslayout.cjs
+	$(Q)node $(BUILD)/wasm/jslayout.cjs > $@.tmp && mv $@.tmp $@
+
+wasm: $(WASM_JS) $(WASM_LAYOUT)
+
+web/node_modules/.package-lock.json: web/package.json web/package-lock.json
+	cd web && npm ci --no-audit --no-fund --loglevel=error
+
+# The station's files, the browser libraries from npm, and the shipped flights' time histories
+# (flown by the native program) for the replay.
+web-build: wasm $(CLI) web/node_modules/.package-lock.json
+	@mkdir -p $(WEB)/js $(WEB)/vendor $(WEB)/flights
+	@cp web/index.html web/station.css $(WEB)/
+	@cp web/src/*.mjs $(WEB)/js/
+	@cp web/node_modules/three/build/three.module.js web/node_modules/three/build/three.core.js $(WEB)/vendor/
+	@for f in $(FLIGHTS); do [ $(WEB)/flights/$$f.csv -nt $(CLI) ] || ./$(CLI) run $$f --out $(WEB)/flights/$$f.csv --force >/dev/null; done
+	@echo "web-build: the station is in $(WEB)/"
+
+# Builds the station and serves it on localhost (PORT, default 8088) until Ctrl-C.
+PORT ?= 8088
+web: web-build
+	node web/serve.mjs $(WEB) $(PORT)
 
 # --- install ---------------------------------------------------------------------------------
 install: install-lib install-headers install-pc install-bin install-python

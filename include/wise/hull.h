@@ -70,6 +70,16 @@ WISE_API void wise_hull_destroy(wise_hull *hull);
  * Errors: WISE_E_NULL (hull). */
 WISE_API wise_status wise_hull_volume(const wise_hull *hull, double *volume, wise_vec3 *centroid);
 
+/* The mesh's vertex and triangle counts, for wise_hull_get_mesh. Errors: WISE_E_NULL. */
+WISE_API wise_status wise_hull_mesh_size(const wise_hull *hull, size_t *nvert, size_t *ntri);
+
+/* Copies the mesh out (to draw it, or to build another hull from it): 3*nvert vertex
+ * coordinates (body axes, m), 3*ntri vertex indices (counter-clockwise seen from outside) and,
+ * if surfaces is not NULL, ntri wise_surface values. nvert and ntri are the arrays' capacities.
+ * Errors: WISE_E_NULL, WISE_E_RANGE (an array smaller than the mesh); nothing is written then. */
+WISE_API wise_status wise_hull_get_mesh(const wise_hull *hull, double *vertices, size_t nvert, int *triangles,
+                                        int *surfaces, size_t ntri);
+
 /* The immersion of the hull with the CG at pos_ned (m, z down, water at z = 0) and attitude
  * dcm (C_bh). out->size must be set. Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE. */
 WISE_API wise_status wise_hull_immersion(const wise_hull *hull, wise_vec3 pos_ned, const wise_mat3 *dcm,

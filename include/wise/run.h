@@ -88,6 +88,19 @@ WISE_API wise_control_law wise_control_law_default(void);
 /* Releases a control law (its release callback) and clears it. NULL is a no-op. */
 WISE_API void wise_control_law_release(wise_control_law *law);
 
+/* Calls a control law once, outside a run: the controls it commands for the condition cond
+ * (from wise_craft_condition), its period dt (s) and the scheduled controls. For a host that steps
+ * with wise_step and samples the law itself, once every 1/rate s, in time order. Errors:
+ * WISE_E_NULL, WISE_E_SIZE, WISE_E_ARGUMENT (no update callback), WISE_E_NONFINITE (dt or the
+ * scheduled controls), WISE_E_TIMESTEP (dt <= 0), WISE_E_RANGE (scheduled or commanded controls
+ * out of range), the law's own status. *out is written only on success. */
+WISE_API wise_status wise_control_law_update(const wise_control_law *law, const wise_condition *cond, double dt,
+                                             const wise_controls *scheduled, wise_controls *out);
+
+/* Puts a control law back to its initial state (its reset callback), as a run does at its
+ * start. NULL, or a law without reset, is a no-op. */
+WISE_API void wise_control_law_reset(const wise_control_law *law);
+
 /* One hold loop of the pilot, active from t_start to t_end (s). Frozen. */
 typedef struct wise_hold {
     int enabled;

@@ -53,6 +53,38 @@ WISE_API void wise_scenario_destroy(wise_scenario *scenario);
 WISE_API const char *wise_scenario_name(const wise_scenario *scenario);
 WISE_API const char *wise_scenario_title(const wise_scenario *scenario);
 
+/* How a scenario is flown: its [run] section, and whether it schedules controls or holds any
+ * pilot loop. Append-only; size from wise_scenario_info_default(). */
+typedef struct wise_scenario_info {
+    size_t size;        /* sizeof(wise_scenario_info) */
+    double t_end;       /* s */
+    int integrator;     /* a wise_integrator */
+    double dt;          /* RK4 step, RK45 first step, s */
+    double rtol, atol;  /* RK45 tolerances */
+    double output_rate; /* records per second */
+    int scheduled;      /* nonzero: a [schedule] drives some control */
+    int pilot;          /* nonzero: a [pilot] hold is enabled */
+} wise_scenario_info;
+
+/* A zeroed wise_scenario_info with size set. */
+WISE_API wise_scenario_info wise_scenario_info_default(void);
+
+/* The scenario's run settings. Errors: WISE_E_NULL, WISE_E_SIZE. */
+WISE_API wise_status wise_scenario_get_info(const wise_scenario *scenario, wise_scenario_info *out);
+
+/* Builds the scenario's craft and its initial state (at rest, trimmed, or as given), as
+ * wise_scenario_run flies them: for a host that flies the scenario itself. The caller destroys
+ * both. Errors: WISE_E_NULL, the trim's errors, WISE_E_NOMEM; both are NULL on failure. */
+WISE_API wise_status wise_scenario_setup(const wise_scenario *scenario, wise_craft **craft, wise_state **state);
+
+/* The scenario's [schedule] as a new schedule (empty if it has none; the caller destroys it).
+ * Errors: WISE_E_NULL, WISE_E_NOMEM; *out is NULL on failure. */
+WISE_API wise_status wise_scenario_schedule(const wise_scenario *scenario, wise_schedule **out);
+
+/* The scenario's [pilot] holds on the default gains (wise_pilot_def_default()), into *out
+ * (out->size must be set). Errors: WISE_E_NULL, WISE_E_SIZE. */
+WISE_API wise_status wise_scenario_pilot(const wise_scenario *scenario, wise_pilot_def *out);
+
 #define WISE_SUMMARY_MAX 40
 
 /* One summary figure: "label: value unit". Frozen. */

@@ -167,6 +167,27 @@ wise_status wise_hull_volume(const wise_hull *h, double *volume, wise_vec3 *cent
     return WISE_OK;
 }
 
+wise_status wise_hull_mesh_size(const wise_hull *h, size_t *nvert, size_t *ntri)
+{
+    if (!h || !nvert || !ntri) return WISE_E_NULL;
+    *nvert = h->nvert;
+    *ntri = h->ntri;
+    return WISE_OK;
+}
+
+wise_status wise_hull_get_mesh(const wise_hull *h, double *vertices, size_t nvert, int *triangles, int *surfaces,
+                               size_t ntri)
+{
+    size_t i;
+    if (!h || !vertices || !triangles) return WISE_E_NULL;
+    if (nvert < h->nvert || ntri < h->ntri) return WISE_E_RANGE;
+    memcpy(vertices, h->v, 3 * h->nvert * sizeof *vertices);
+    memcpy(triangles, h->tri, 3 * h->ntri * sizeof *triangles);
+    if (surfaces)
+        for (i = 0; i < h->ntri; i++) surfaces[i] = h->surf[i];
+    return WISE_OK;
+}
+
 wise_immersion wise_immersion_default(void)
 {
     WISEI_RETURN_SIZED(wise_immersion);

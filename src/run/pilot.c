@@ -17,22 +17,6 @@ typedef struct pilot {
     double theta_ref;                         /* pitch when it started, rad */
 } pilot;
 
-wise_control_law wise_control_law_default(void)
-{
-    wise_control_law l;
-    memset(&l, 0, sizeof l);
-    l.size = sizeof l;
-    l.rate = 100.0;
-    return l;
-}
-
-void wise_control_law_release(wise_control_law *law)
-{
-    if (!law) return;
-    if (law->release) law->release(law->ctx);
-    *law = wise_control_law_default();
-}
-
 wise_pilot_def wise_pilot_def_default(void)
 {
     wise_pilot_def d;

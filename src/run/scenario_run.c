@@ -142,6 +142,8 @@ static double circle_radius(const double *f)
     return sqrt(fmax(0.0, 0.25 * (x[0] * x[0] + x[1] * x[1]) - x[2]));
 }
 
+/* The scenario's craft and initial state into *craft and *state (both set, possibly partly
+ * built, on failure: the caller destroys them). */
 static wise_status build(const wise_scenario *sc, wise_craft **craft, wise_state **state)
 {
     wise_wise8_options o = wise_wise8_options_default();
@@ -243,6 +245,78 @@ static void summarise(const wise_scenario *sc, const tracker *k, const wise_run_
     }
 }
 
+wise_scenario_info wise_scenario_info_default(void)
+{
+    WISEI_RETURN_SIZED(wise_scenario_info);
+}
+
+wise_status wise_scenario_get_info(const wise_scenario *sc, wise_scenario_info *out)
+{
+    wise_scenario_info v = wise_scenario_info_default();
+    int i;
+    if (!sc || !out) return WISE_E_NULL;
+    if (!wisei_size_ok(out->size, sizeof *out, sizeof *out)) return WISE_E_SIZE;
+    v.t_end = sc->t_end;
+    v.integrator = sc->integrator;
+    v.dt = sc->dt;
+    v.rtol = sc->rtol;
+    v.atol = sc->atol;
+    v.output_rate = sc->output_rate > 0 ? sc->output_rate : 50.0;
+    for (i = 0; i < SC_HOLDS; i++) v.pilot |= sc->hold[i].enabled;
+    for (i = 0; i < WISE_CHANNEL_COUNT; i++) v.scheduled |= sc->ch[i].n > 0;
+    *out = v;
+    return WISE_OK;
+}
+
+wise_status wise_scenario_setup(const wise_scenario *sc, wise_craft **craft, wise_state **state)
+{
+    wise_craft *c = NULL;
+    wise_state *s = NULL;
+    wise_status st;
+    if (craft) *craft = NULL;
+    if (state) *state = NULL;
+    if (!sc || !craft || !state) return WISE_E_NULL;
+    if ((st = build(sc, &c, &s)) != WISE_OK) {
+        wise_state_destroy(s);
+        wise_craft_destroy(c);
+        return st;
+    }
+    *craft = c;
+    *state = s;
+    return WISE_OK;
+}
+
+wise_status wise_scenario_schedule(const wise_scenario *sc, wise_schedule **out)
+{
+    wise_schedule *sched = NULL;
+    wise_status st;
+    int c;
+    if (out) *out = NULL;
+    if (!sc || !out) return WISE_E_NULL;
+    if ((st = wise_schedule_create(&sched)) != WISE_OK) return st;
+    for (c = 0; c < WISE_CHANNEL_COUNT; c++)
+        if (sc->ch[c].n && (st = wise_schedule_set(sched, c, sc->ch[c].t, sc->ch[c].v, sc->ch[c].n, sc->ch[c].interp)) != WISE_OK) {
+            wise_schedule_destroy(sched);
+            return st;
+        }
+    *out = sched;
+    return WISE_OK;
+}
+
+wise_status wise_scenario_pilot(const wise_scenario *sc, wise_pilot_def *out)
+{
+    wise_pilot_def p = wise_pilot_def_default();
+    if (!sc || !out) return WISE_E_NULL;
+    if (!wisei_size_ok(out->size, sizeof *out, sizeof *out)) return WISE_E_SIZE;
+    p.bank = sc->hold[SC_HOLD_BANK];
+    p.sideslip = sc->hold[SC_HOLD_SIDESLIP];
+    p.height = sc->hold[SC_HOLD_HEIGHT];
+    p.airspeed = sc->hold[SC_HOLD_AIRSPEED];
+    p.heading = sc->hold[SC_HOLD_HEADING];
+    *out = p;
+    return WISE_OK;
+}
+
 wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int overwrite, const wise_sink *sink,
                               wise_summary *summary)
 {
@@ -256,28 +330,21 @@ wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int over
     tracker k;
     wise_status st;
     size_t n;
-    int c, i, pilot = 0;
+    int i, pilot = 0;
     if (!sc || !summary) return WISE_E_NULL;
     n = summary->size;
     if (!wisei_size_ok(n, sizeof *summary, sizeof *summary)) return WISE_E_SIZE;
     *summary = wise_summary_default();
     memset(&k, 0, sizeof k);
     k.sc = sc;
-    if ((st = build(sc, &craft, &state)) != WISE_OK) goto done;
-    if ((st = wise_schedule_create(&sched)) != WISE_OK) goto done;
-    for (c = 0; c < WISE_CHANNEL_COUNT; c++)
-        if (sc->ch[c].n && (st = wise_schedule_set(sched, c, sc->ch[c].t, sc->ch[c].v, sc->ch[c].n, sc->ch[c].interp)) != WISE_OK)
-            goto done;
+    if ((st = wise_scenario_setup(sc, &craft, &state)) != WISE_OK) goto done;
+    if ((st = wise_scenario_schedule(sc, &sched)) != WISE_OK) goto done;
     for (i = 0; i < SC_HOLDS; i++) pilot |= sc->hold[i].enabled;
     if (pilot) {
         wise_pilot_def p = wise_pilot_def_default();
         wise_craft_def d = wise_craft_def_default();
         wise_craft_get_def(craft, &d);
-        p.bank = sc->hold[SC_HOLD_BANK];
-        p.sideslip = sc->hold[SC_HOLD_SIDESLIP];
-        p.height = sc->hold[SC_HOLD_HEIGHT];
-        p.airspeed = sc->hold[SC_HOLD_AIRSPEED];
-        p.heading = sc->hold[SC_HOLD_HEADING];
+        wise_scenario_pilot(sc, &p);
         if ((st = wise_pilot_create(&p, &d.limits, &law)) != WISE_OK) goto done;
         rd.law = &law;
     }

@@ -1,0 +1,478 @@
+// libwise from JavaScript: the WebAssembly build of the library (make wasm), wrapped as the Python
+// binding wraps the shared library. SI units and radians, as in C; errors throw WiseError with the
+// library's message. Struct layouts come from layout.mjs, generated from the headers for wasm32.
+//
+//   import { loadWise } from './wise.mjs';
+//   const wise = await loadWise();                 // in node: loadWise({ wasmBinary })
+//   const craft = wise.wise8();
+//   const state = craft.state();
+//   wise.trim(craft, { speed: 40, height: 1.7 }, state);
+//   for (let i = 0; i < 1000; i++) state.step(craft, 0.01);
+//   console.log(state.record(craft).airspeed);
+
+import createWise from './libwise.mjs';
+import layout from './layout.mjs';
+
+export class WiseError extends Error {
+  constructor(status, name, message, what) {
+    super(what ? `${what}: ${message}` : message);
+    this.status = status;
+    this.code = name;
+  }
+}
+
+const CHANNELS = { elevator: 0, aileron: 1, rudder: 2, power: 3 };
+const INTERP = { step: 0, linear: 1 };
+const THRUST = { esdu: 0, vp: 1 };
+const HYDRO = { hull: 0, tables: 1, none: 2 };
+const TRIM = { level: 0, turn: 1, rest: 2 };
+const HOLDS = ['bank', 'sideslip', 'height', 'airspeed', 'heading'];
+export const SLOTS = ['aero', 'hydro', 'prop', 'gravity'];
+
+// A block of wasm memory laid out as one of the public structs.
+class Struct {
+  constructor(w, type, ptr) {
+    this.w = w;
+    this.L = layout[type];
+    if (!this.L) throw new Error(`no layout for ${type}`);
+    this.ptr = ptr ?? w.alloc(this.L.size);
+    this.owned = ptr === undefined;
+  }
+  off(name) {
+    const f = this.L.fields[name];
+    if (!f) throw new Error(`no field ${name}`);
+    return f;
+  }
+  get(name) {
+    const [o, t] = this.off(name);
+    const M = this.w.M;
+    if (t === 'd') return M.HEAPF64[(this.ptr + o) >> 3];
+    if (t === 'c') return M.UTF8ToString(this.ptr + o);
+    return M.HEAP32[(this.ptr + o) >> 2]; // i, z and p are 32-bit on wasm32
+  }
+  set(name, v) {
+    const [o, t] = this.off(name);
+    const M = this.w.M;
+    if (t === 'd') M.HEAPF64[(this.ptr + o) >> 3] = v;
+    else if (t === 'c') throw new Error(`${name} is read-only`);
+    else M.HEAP32[(this.ptr + o) >> 2] = v;
+  }
+  // Every field as a flat object ({ 'pos_ned.x': ... }); nested names keep their dots.
+  flat() {
+    const out = {};
+    for (const k of Object.keys(this.L.fields)) out[k] = this.get(k);
+    return out;
+  }
+  free() { if (this.owned) this.w.M._free(this.ptr); this.ptr = 0; }
+}
+
+// Calls fn with the struct filled by the library's default initialiser (which returns by value:
+// the wasm32 C ABI passes the result's address first) and frees it afterwards.
+function withDefault(w, type, init, fn) {
+  const s = new Struct(w, type);
+  try {
+    w.M[`_${init}`](s.ptr);
+    return fn(s);
+  } finally {
+    s.free();
+  }
+}
+
+const vec = (s, p) => ({ x: s.get(`${p}.x`), y: s.get(`${p}.y`), z: s.get(`${p}.z`) });
+
+export class Wise {
+  constructor(M) {
+    this.M = M;
+  }
+  alloc(n) {
+    const p = this.M._malloc(n);
+    if (!p) throw new WiseError(-5, 'WISE_E_NOMEM', 'out of memory');
+    this.M.HEAPU8.fill(0, p, p + n);
+    return p;
+  }
+  str(ptr) { return this.M.UTF8ToString(ptr); }
+  cstr(s) {
+    const n = this.M.lengthBytesUTF8(s) + 1;
+    const p = this.alloc(n);
+    this.M.stringToUTF8(s, p, n);
+    return p;
+  }
+  check(status, what) {
+    if (status !== 0) {
+      throw new WiseError(status, this.str(this.M._wise_status_name(status)), this.str(this.M._wise_status_str(status)), what);
+    }
+  }
+  version() { return this.str(this.M._wise_version_string()); }
+  statusName(status) { return this.str(this.M._wise_status_name(status)); }
+
+  // Runs fn(p) with a pointer-sized out slot, and returns what the library wrote there.
+  outPtr(fn) {
+    const p = this.alloc(4);
+    try {
+      fn(p);
+      return this.M.HEAP32[p >> 2];
+    } finally {
+      this.M._free(p);
+    }
+  }
+
+  // The built-in WiSE-8; options as the scenario file's [craft] section.
+  wise8({ thrust = 'esdu', hydro = 'hull', seaLevel = false } = {}) {
+    if (!(thrust in THRUST)) throw new RangeError(`thrust: one of ${Object.keys(THRUST).join(', ')}`);
+    if (!(hydro in HYDRO)) throw new RangeError(`hydro: one of ${Object.keys(HYDRO).join(', ')}`);
+    const ptr = withDefault(this, 'wise_wise8_options', 'wise_wise8_options_default', (o) => {
+      o.set('thrust', THRUST[thrust]);
+      o.set('hydro', HYDRO[hydro]);
+      o.set('sea_level_air', seaLevel ? 1 : 0);
+      return this.outPtr((out) => this.check(this.M._wise_wise8_create(o.ptr, out), 'wise8'));
+    });
+    return new Craft(this, ptr);
+  }
+
+  // Trims a craft (kind 'level', 'turn' or 'rest'); state, if given, receives the trimmed state.
+  trim(craft, { kind = 'level', speed = 40, height = 1.7, turnRate = 0, bank = 0, mass = 0 } = {}, state = null) {
+    if (!(kind in TRIM)) throw new RangeError(`kind: one of ${Object.keys(TRIM).join(', ')}`);
+    return withDefault(this, 'wise_trim_request', 'wise_trim_request_default', (q) => {
+      q.set('kind', TRIM[kind]);
+      q.set('airspeed', speed);
+      q.set('height', height);
+      q.set('turn_rate', turnRate);
+      q.set('bank', bank);
+      q.set('mass', mass);
+      return withDefault(this, 'wise_trim_result', 'wise_trim_result_default', (r) => {
+        this.check(this.M._wise_trim(craft.ptr, q.ptr, r.ptr, state ? state.ptr : 0), 'trim');
+        const f = r.flat();
+        return {
+          alpha: f.alpha, beta: f.beta, theta: f.theta, phi: f.phi, turnRate: f.turn_rate, height: f.height,
+          controls: { elevator: f['controls.elevator'], aileron: f['controls.aileron'], rudder: f['controls.rudder'],
+            power: f['controls.power'] },
+          thrust: f.thrust, residual: f.residual, iterations: f.iterations,
+        };
+      });
+    });
+  }
+
+  builtinScenarios() {
+    const names = [];
+    for (let i = 0; ; i++) {
+      const p = this.M._wise_scenario_builtin_name(i);
+      if (!p) return names;
+      names.push(this.str(p));
+    }
+  }
+
+  // A shipped scenario by name.
+  scenario(name) {
+    const s = this.cstr(name);
+    try {
+      return new Scenario(this, this.outPtr((out) => this.check(this.M._wise_scenario_builtin(s, out), `scenario ${name}`)));
+    } finally {
+      this.M._free(s);
+    }
+  }
+
+  // A scenario from text; errors name the source and the line.
+  parseScenario(text, source = 'scenario') {
+    const t = this.cstr(text);
+    const src = this.cstr(source);
+    const err = new Struct(this, 'wise_error_info');
+    err.set('size', layout.wise_error_info.size);
+    try {
+      const n = this.M.lengthBytesUTF8(text);
+      let st = 0;
+      const ptr = this.outPtr((out) => { st = this.M._wise_scenario_parse(t, n, src, out, err.ptr); });
+      if (st !== 0) {
+        const e = new WiseError(st, this.statusName(st), `${err.get('source')}:${err.get('line')}: ${err.get('message')}`);
+        e.line = err.get('line');
+        throw e;
+      }
+      return new Scenario(this, ptr);
+    } finally {
+      err.free();
+      this.M._free(t);
+      this.M._free(src);
+    }
+  }
+
+  schedule() { return new Schedule(this); }
+
+  // The built-in pilot with the given holds ({ bank: deg... } are in SI: rad, m, m/s).
+  pilot(craft, holds = {}, def = null) { return new Pilot(this, craft, holds, def); }
+}
+
+export class Craft {
+  constructor(w, ptr) {
+    this.w = w;
+    this.ptr = ptr;
+  }
+  destroy() { if (this.ptr) this.w.M._wise_craft_destroy(this.ptr); this.ptr = 0; }
+  // A new state at rest for this craft.
+  state() { return new State(this.w, this.w.outPtr((out) => this.w.check(this.w.M._wise_state_create(this.ptr, out), 'state'))); }
+  definition() {
+    return withDefault(this.w, 'wise_craft_def', 'wise_craft_def_default', (d) => {
+      this.w.check(this.w.M._wise_craft_get_def(this.ptr, d.ptr), 'definition');
+      const f = d.flat();
+      return {
+        mass: f.mass, wingArea: f.wing_area, chord: f.chord, span: f.span, floatHeight: f.float_height, g: f.g,
+        hullBeam: f.hull_beam,
+        limits: { elevator: [f['limits.elevator_min'], f['limits.elevator_max']],
+          aileron: [f['limits.aileron_min'], f['limits.aileron_max']], rudder: [f['limits.rudder_min'], f['limits.rudder_max']] },
+      };
+    });
+  }
+  // Every slot's force and moment (body axes about the CG, N and N m), the total and the fuel flow.
+  forces(state) {
+    return withDefault(this.w, 'wise_forces', 'wise_forces_default', (f) => {
+      this.w.check(this.w.M._wise_craft_forces(this.ptr, state.ptr, f.ptr), 'forces');
+      const wr = (p) => ({ force: vec(f, `${p}.force`), moment: vec(f, `${p}.moment`) });
+      const out = { total: wr('total'), fuelFlow: f.get('fuel_flow') };
+      SLOTS.forEach((name, i) => { out[name] = wr(`slot[${i}]`); });
+      return out;
+    });
+  }
+}
+
+// The names of a record's fields, as in the C struct (wise_record), flattened.
+function recordObject(r) {
+  const f = r.flat();
+  delete f.size;
+  return f;
+}
+
+export class State {
+  constructor(w, ptr) {
+    this.w = w;
+    this.ptr = ptr;
+    this.scratch = w.alloc(8 * 16);
+  }
+  destroy() {
+    if (this.ptr) { this.w.M._wise_state_destroy(this.ptr); this.w.M._free(this.scratch); }
+    this.ptr = 0;
+  }
+  get time() { return this.getDoubles('_wise_state_get_time', 1)[0]; }
+  set time(t) { this.w.check(this.w.M._wise_state_set_time(this.ptr, t), 'time'); }
+  getDoubles(fn, n) {
+    this.w.check(this.w.M[fn](this.ptr, this.scratch), fn.slice(1));
+    return Array.from(this.w.M.HEAPF64.subarray(this.scratch >> 3, (this.scratch >> 3) + n));
+  }
+  setDoubles(fn, values) {
+    this.w.M.HEAPF64.set(values, this.scratch >> 3);
+    this.w.check(this.w.M[fn](this.ptr, this.scratch), fn.slice(1));
+  }
+  get posNed() { const [x, y, z] = this.getDoubles('_wise_state_get_pos_ned', 3); return { x, y, z }; }
+  set posNed(p) { this.setDoubles('_wise_state_set_pos_ned', [p.x, p.y, p.z]); }
+  get velBody() { const [x, y, z] = this.getDoubles('_wise_state_get_vel_body', 3); return { x, y, z }; }
+  set velBody(v) { this.setDoubles('_wise_state_set_vel_body', [v.x, v.y, v.z]); }
+  get ratesBody() { const [x, y, z] = this.getDoubles('_wise_state_get_rates_body', 3); return { x, y, z }; }
+  set ratesBody(v) { this.setDoubles('_wise_state_set_rates_body', [v.x, v.y, v.z]); }
+  get euler() { const [phi, theta, psi] = this.getDoubles('_wise_state_get_euler', 3); return { phi, theta, psi }; }
+  set euler(e) { this.setDoubles('_wise_state_set_euler', [e.phi, e.theta, e.psi]); }
+  get quat() { const [q0, q1, q2, q3] = this.getDoubles('_wise_state_get_quat', 4); return { q0, q1, q2, q3 }; }
+  get controls() {
+    const [elevator, aileron, rudder, power] = this.getDoubles('_wise_state_get_controls', 4);
+    return { elevator, aileron, rudder, power };
+  }
+  set controls(c) { this.setDoubles('_wise_state_set_controls', [c.elevator, c.aileron, c.rudder, c.power]); }
+  get vector() { return this.getDoubles('_wise_state_get_vector', 14); }
+  set vector(v) {
+    if (v.length !== 14) throw new RangeError('a state vector has 14 entries');
+    this.setDoubles('_wise_state_set_vector', v);
+  }
+  copyFrom(other) { this.w.check(this.w.M._wise_state_copy(this.ptr, other.ptr), 'copy'); }
+  // One RK4 step of dt seconds, controls held; on error the state is unchanged.
+  step(craft, dt) { this.w.check(this.w.M._wise_step(craft.ptr, this.ptr, dt), 'step'); }
+  // Every recorded signal of this state (wise_record's fields: SI, and the cockpit's kt, ft/min, deg).
+  record(craft) {
+    const r = new Struct(this.w, 'wise_record');
+    try {
+      r.set('size', layout.wise_record.size);
+      this.w.check(this.w.M._wise_record_state(craft.ptr, this.ptr, r.ptr), 'record');
+      return recordObject(r);
+    } finally {
+      r.free();
+    }
+  }
+}
+
+export class Schedule {
+  constructor(w, ptr) {
+    this.w = w;
+    this.ptr = ptr ?? w.outPtr((out) => w.check(w.M._wise_schedule_create(out), 'schedule'));
+    this.buf = w.alloc(64);
+  }
+  destroy() { if (this.ptr) { this.w.M._wise_schedule_destroy(this.ptr); this.w.M._free(this.buf); } this.ptr = 0; }
+  // points: [[t, value], ...] in s and rad (power 0..1).
+  set(channel, points, interp = 'step') {
+    if (!(channel in CHANNELS)) throw new RangeError(`channel: one of ${Object.keys(CHANNELS).join(', ')}`);
+    if (!(interp in INTERP)) throw new RangeError('interp: step or linear');
+    const n = points.length;
+    const t = this.w.alloc(8 * n + 8);
+    const v = this.w.alloc(8 * n + 8);
+    try {
+      points.forEach(([ti, vi], i) => { this.w.M.HEAPF64[(t >> 3) + i] = ti; this.w.M.HEAPF64[(v >> 3) + i] = vi; });
+      this.w.check(this.w.M._wise_schedule_set(this.ptr, CHANNELS[channel], t, v, n, INTERP[interp]), `schedule ${channel}`);
+    } finally {
+      this.w.M._free(t);
+      this.w.M._free(v);
+    }
+  }
+  // The controls at time t: scheduled channels from the schedule, the others from base.
+  controls(t, base) {
+    const H = this.w.M.HEAPF64;
+    const b = this.buf >> 3;
+    H.set([base.elevator, base.aileron, base.rudder, base.power], b);
+    this.w.check(this.w.M._wise_schedule_eval(this.ptr, t, this.buf, this.buf + 32), 'schedule');
+    return { elevator: H[b + 4], aileron: H[b + 5], rudder: H[b + 6], power: H[b + 7] };
+  }
+}
+
+// The built-in pilot as a control law sampled by the host (wise_control_law_update).
+export class Pilot {
+  constructor(w, craft, holds, def) {
+    this.w = w;
+    this.law = new Struct(w, 'wise_control_law');
+    this.cond = new Struct(w, 'wise_condition');
+    this.buf = w.alloc(64);
+    const d = new Struct(w, 'wise_pilot_def');
+    try {
+      if (def) w.M.HEAPU8.copyWithin(d.ptr, def.ptr, def.ptr + layout.wise_pilot_def.size);
+      else w.M._wise_pilot_def_default(d.ptr);
+      for (const [name, target] of Object.entries(holds)) {
+        if (!HOLDS.includes(name)) throw new RangeError(`hold ${name}: one of ${HOLDS.join(', ')}`);
+        if (target === null || target === undefined) { d.set(`${name}.enabled`, 0); continue; }
+        d.set(`${name}.enabled`, 1);
+        d.set(`${name}.target`, target);
+        d.set(`${name}.t_start`, 0);
+        d.set(`${name}.t_end`, 1e300);
+      }
+      this.rate = d.get('rate');
+      const lim = craft ? this.limits(craft) : 0;
+      try {
+        w.check(w.M._wise_pilot_create(d.ptr, lim, this.law.ptr), 'pilot');
+      } finally {
+        if (lim) w.M._free(lim);
+      }
+      this.holds = {};
+      for (const h of HOLDS) if (d.get(`${h}.enabled`)) this.holds[h] = d.get(`${h}.target`);
+    } catch (e) {
+      this.law.free(); this.cond.free(); w.M._free(this.buf);
+      throw e;
+    } finally {
+      d.free();
+    }
+  }
+  limits(craft) {
+    const l = craft.definition().limits;
+    const p = this.w.alloc(48);
+    this.w.M.HEAPF64.set([...l.elevator, ...l.aileron, ...l.rudder], p >> 3);
+    return p;
+  }
+  // The controls the pilot commands now, for the state on craft, from the scheduled controls.
+  update(craft, state, dt, scheduled) {
+    const M = this.w.M;
+    const H = M.HEAPF64;
+    const b = this.buf >> 3;
+    this.cond.set('size', layout.wise_condition.size);
+    this.w.check(M._wise_craft_condition(craft.ptr, state.ptr, this.cond.ptr), 'condition');
+    H.set([scheduled.elevator, scheduled.aileron, scheduled.rudder, scheduled.power], b);
+    this.w.check(M._wise_control_law_update(this.law.ptr, this.cond.ptr, dt, this.buf, this.buf + 32), 'pilot');
+    return { elevator: H[b + 4], aileron: H[b + 5], rudder: H[b + 6], power: H[b + 7] };
+  }
+  reset() { this.w.M._wise_control_law_reset(this.law.ptr); }
+  destroy() {
+    if (!this.law.ptr) return;
+    this.w.M._wise_control_law_release(this.law.ptr);
+    this.law.free(); this.cond.free(); this.w.M._free(this.buf);
+  }
+}
+
+export class Scenario {
+  constructor(w, ptr) {
+    this.w = w;
+    this.ptr = ptr;
+  }
+  destroy() { if (this.ptr) this.w.M._wise_scenario_destroy(this.ptr); this.ptr = 0; }
+  get name() { return this.w.str(this.w.M._wise_scenario_name(this.ptr)); }
+  get title() { return this.w.str(this.w.M._wise_scenario_title(this.ptr)); }
+  info() {
+    return withDefault(this.w, 'wise_scenario_info', 'wise_scenario_info_default', (s) => {
+      this.w.check(this.w.M._wise_scenario_get_info(this.ptr, s.ptr), 'info');
+      const f = s.flat();
+      return { tEnd: f.t_end, integrator: f.integrator ? 'rk45' : 'rk4', dt: f.dt, rtol: f.rtol, atol: f.atol,
+        outputRate: f.output_rate, scheduled: !!f.scheduled, pilot: !!f.pilot };
+    });
+  }
+  // The scenario's craft and initial state, for a host that flies it itself.
+  setup() {
+    const M = this.w.M;
+    const p = this.w.alloc(8);
+    try {
+      this.w.check(M._wise_scenario_setup(this.ptr, p, p + 4), `setup ${this.name}`);
+      return { craft: new Craft(this.w, M.HEAP32[p >> 2]), state: new State(this.w, M.HEAP32[(p >> 2) + 1]) };
+    } finally {
+      M._free(p);
+    }
+  }
+  schedule() {
+    return new Schedule(this.w, this.w.outPtr((out) => this.w.check(this.w.M._wise_scenario_schedule(this.ptr, out), 'schedule')));
+  }
+  // The scenario's pilot (its holds on the default gains), or null when it holds nothing.
+  pilot(craft) {
+    const d = new Struct(this.w, 'wise_pilot_def');
+    try {
+      d.set('size', layout.wise_pilot_def.size);
+      this.w.check(this.w.M._wise_scenario_pilot(this.ptr, d.ptr), 'pilot');
+      if (!HOLDS.some((h) => d.get(`${h}.enabled`))) return null;
+      return new Pilot(this.w, craft, {}, d);
+    } finally {
+      d.free();
+    }
+  }
+  // Flies the scenario as `wise run` does and returns its summary: { status, tEnd, lines: [{label, value, unit}] }.
+  run() {
+    const M = this.w.M;
+    return withDefault(this.w, 'wise_summary', 'wise_summary_default', (s) => {
+      this.w.check(M._wise_scenario_run(this.ptr, 0, 0, 0, s.ptr), `run ${this.name}`);
+      const L = layout.wise_summary_line;
+      const base = s.ptr + layout.wise_summary.fields.line[0];
+      const lines = [];
+      for (let i = 0; i < s.get('count'); i++) {
+        const p = base + i * L.size;
+        lines.push({ label: this.w.str(p + L.fields.label[0]), value: M.HEAPF64[(p + L.fields.value[0]) >> 3],
+          unit: this.w.str(p + L.fields.unit[0]) });
+      }
+      return { status: s.get('run_status'), statusName: this.w.statusName(s.get('run_status')), tEnd: s.get('t_end'), lines };
+    });
+  }
+}
+
+// The WiSE-8 hull's mesh (body axes, m) and each triangle's surface, to draw it.
+export function wise8HullMesh(w) {
+  const M = w.M;
+  const hull = w.outPtr((out) => w.check(M._wise_wise8_hull(out), 'hull'));
+  const p = w.alloc(8);
+  try {
+    w.check(M._wise_hull_mesh_size(hull, p, p + 4), 'hull');
+    const nv = M.HEAP32[p >> 2];
+    const nt = M.HEAP32[(p >> 2) + 1];
+    const v = w.alloc(24 * nv);
+    const t = w.alloc(12 * nt);
+    const s = w.alloc(4 * nt);
+    try {
+      w.check(M._wise_hull_get_mesh(hull, v, nv, t, s, nt), 'hull');
+      return { vertices: Float64Array.from(M.HEAPF64.subarray(v >> 3, (v >> 3) + 3 * nv)),
+        triangles: Int32Array.from(M.HEAP32.subarray(t >> 2, (t >> 2) + 3 * nt)),
+        surfaces: Int32Array.from(M.HEAP32.subarray(s >> 2, (s >> 2) + nt)) };
+    } finally {
+      M._free(v); M._free(t); M._free(s);
+    }
+  } finally {
+    M._free(p);
+    M._wise_hull_destroy(hull);
+  }
+}
+
+// Loads the WebAssembly library; options go to the emscripten factory (node: { wasmBinary }).
+export async function loadWise(options = {}) {
+  return new Wise(await createWise(options));
+}

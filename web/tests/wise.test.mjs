@@ -1,0 +1,141 @@
+// The JavaScript binding over the WebAssembly library: handles, trim, step, forces, scenarios,
+// the pilot and the recorder, and refusals that leave things as they were.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { load, root } from './load.mjs';
+
+const { wise, mod } = await load();
+const DEG = Math.PI / 180;
+const close = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} against ${b} within ${tol}`);
+
+test('version is the header\'s', () => {
+  const h = fs.readFileSync(path.join(root, 'include/wise/base.h'), 'utf8');
+  assert.equal(wise.version(), h.match(/WISE_VERSION_STRING "([^"]+)"/)[1]);
+});
+
+test('cruise trim at 40 m/s and H 1.7 m is the thesis\' (Table 4.2)', () => {
+  const craft = wise.wise8({ seaLevel: true });
+  const state = craft.state();
+  const r = wise.trim(craft, { speed: 40, height: 1.7 }, state);
+  // The native trim gives -1.420 deg, +0.710 deg, 29.66 % (README); the thesis -1.41, +0.7, 30 %.
+  close(r.alpha / DEG, -1.4214, 5e-4, 'alpha');
+  close(r.controls.elevator / DEG, 0.7106, 5e-4, 'elevator');
+  close(r.controls.power, 0.2966, 1e-4, 'power');
+  assert.ok(r.residual < 1e-8);
+  const rec = state.record(craft);
+  close(rec.airspeed, 40, 1e-9, 'V');
+  close(rec.height, 1.7, 1e-9, 'H');
+  for (let i = 0; i < 1000; i++) state.step(craft, 0.01);
+  const end = state.record(craft);
+  close(end.time, 10, 1e-9, 't');
+  close(end.airspeed, 40, 1e-3, 'V after 10 s');
+  close(end.height, 1.7, 1e-3, 'H after 10 s');
+  assert.equal(end.airspeed_kt.toFixed(1), (end.airspeed / 0.514444).toFixed(1));
+  state.destroy();
+  craft.destroy();
+});
+
+test('forces: the slots add up to the total; gravity is m g', () => {
+  const craft = wise.wise8();
+  const state = craft.state();
+  wise.trim(craft, { kind: 'rest' }, state);
+  const f = craft.forces(state);
+  for (const ax of ['x', 'y', 'z']) {
+    const sum = mod.SLOTS.reduce((s, k) => s + f[k].force[ax], 0);
+    close(sum, f.total.force[ax], 1e-6, `F${ax}`);
+  }
+  close(f.gravity.force.z, 3200 * 9.80665, 1, 'gravity');
+  close(f.hydro.force.z, -f.gravity.force.z, 1, 'buoyancy carries the weight at rest');
+  state.destroy();
+  craft.destroy();
+});
+
+test('state setters refuse bad values and change nothing', () => {
+  const craft = wise.wise8();
+  const state = craft.state();
+  state.velBody = { x: 10, y: 0, z: 1 };
+  assert.throws(() => { state.velBody = { x: NaN, y: 0, z: 0 }; }, (e) => e.code === 'WISE_E_NONFINITE');
+  assert.deepEqual(state.velBody, { x: 10, y: 0, z: 1 });
+  assert.throws(() => { state.controls = { elevator: 0, aileron: 0, rudder: 0, power: 1.5 }; },
+    (e) => e.code === 'WISE_E_RANGE');
+  assert.equal(state.controls.power, 0);
+  assert.throws(() => state.step(craft, -1), (e) => e.code === 'WISE_E_TIMESTEP' && /time step/.test(e.message));
+  close(state.time, 0, 0, 't');
+  assert.throws(() => { state.vector = [1, 2]; }, RangeError);
+  state.euler = { phi: 10 * DEG, theta: 2 * DEG, psi: -30 * DEG };
+  close(state.euler.psi, -30 * DEG, 1e-12, 'psi');
+  state.destroy();
+  craft.destroy();
+});
+
+test('scenarios: the shipped ones, and text refused with its line', () => {
+  const names = wise.builtinScenarios();
+  for (const n of ['takeoff', 'cruise', 'turn', 'landing']) assert.ok(names.includes(n), n);
+  const sc = wise.scenario('cruise');
+  assert.equal(sc.name, 'cruise');
+  assert.match(sc.title, /Cruise/);
+  const info = sc.info();
+  assert.equal(info.dt, 0.001);
+  assert.equal(info.tEnd, 40);
+  sc.destroy();
+  assert.throws(() => wise.scenario('nonesuch'), (e) => e.code === 'WISE_E_ARGUMENT');
+  assert.throws(() => wise.parseScenario('[run]\nend = 10\nbogus = 1\n', 'mine.scn'),
+    (e) => e.code === 'WISE_E_PARSE' && e.line === 3 && /mine\.scn:3/.test(e.message));
+  const own = wise.parseScenario('[run]\nname = mine\nend = 2\n[initial]\nkind = trim\nspeed = 40\nheight = 1.7\n', 'mine.scn');
+  const s = own.run();
+  assert.equal(s.statusName, 'WISE_OK');
+  close(s.tEnd, 2, 1e-12, 'end');
+  own.destroy();
+});
+
+test('a host loop with the scenario\'s schedule and pilot flies the turn', () => {
+  const sc = wise.scenario('turn');
+  const { craft, state } = sc.setup();
+  const sched = sc.schedule();
+  const pilot = sc.pilot(craft);
+  assert.ok(pilot, 'the turn holds bank, sideslip, height and airspeed');
+  close(pilot.holds.bank, 15.2 * DEG, 1e-12, 'bank target');
+  const base = state.controls;
+  for (let k = 0; k < 2000; k++) {
+    const u = pilot.update(craft, state, 0.01, sched.controls(k * 0.01 + 0.005, base));
+    state.controls = u;
+    for (let j = 0; j < 10; j++) state.step(craft, 0.001);
+  }
+  const r = state.record(craft);
+  close(r.bank_deg, 15.2, 1.0, 'bank after 20 s');
+  close(r.height, 2, 0.2, 'H');
+  assert.ok(r.heading_deg > 40 && r.heading_deg < 90, `heading ${r.heading_deg}`);
+  for (const o of [pilot, sched, state, craft, sc]) o.destroy();
+});
+
+test('pilot refuses unknown holds; schedule refuses bad points', () => {
+  const craft = wise.wise8();
+  assert.throws(() => wise.pilot(craft, { roll: 0 }), RangeError);
+  const p = wise.pilot(craft, { bank: 10 * DEG, height: 2 });
+  assert.deepEqual(Object.keys(p.holds).sort(), ['bank', 'height']);
+  p.destroy();
+  const s = wise.schedule();
+  assert.throws(() => s.set('power', [[0, 0.5], [0, 1]]), (e) => e.code === 'WISE_E_ARGUMENT');
+  assert.throws(() => s.set('power', [[0, 2]]), (e) => e.code === 'WISE_E_RANGE');
+  s.set('elevator', [[0, 0], [10, -0.2]], 'linear');
+  close(s.controls(5, { elevator: 0, aileron: 0, rudder: 0, power: 0.3 }).elevator, -0.1, 1e-15, 'ramp');
+  s.destroy();
+  craft.destroy();
+});
+
+test('the WiSE-8 hull mesh comes out closed and of the hull\'s volume', () => {
+  const m = mod.wise8HullMesh(wise);
+  assert.equal(m.triangles.length % 3, 0);
+  assert.equal(m.surfaces.length * 3, m.triangles.length);
+  // Divergence theorem over the triangles: the volume the mesh encloses.
+  let vol = 0;
+  const v = m.vertices;
+  for (let i = 0; i < m.triangles.length; i += 3) {
+    const [a, b, c] = [m.triangles[i], m.triangles[i + 1], m.triangles[i + 2]].map((k) => [v[3 * k], v[3 * k + 1], v[3 * k + 2]]);
+    vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+  }
+  // The floating WiSE-8 displaces 3200 kg / 1000 kg/m^3 = 3.2 m^3: the hull holds more than that.
+  assert.ok(vol > 3.2 && vol < 40, `volume ${vol}`);
+});
