@@ -301,6 +301,7 @@ web-build: wasm $(CLI) web/node_modules/.package-lock.json
 	@cp web/index.html web/station.css $(WEB)/
 	@cp web/src/*.mjs $(WEB)/js/
 	@cp web/node_modules/three/build/three.module.js web/node_modules/three/build/three.core.js $(WEB)/vendor/
+	@cp web/node_modules/three/examples/jsm/controls/OrbitControls.js $(WEB)/js/
 	@for f in $(FLIGHTS); do [ $(WEB)/flights/$$f.csv -nt $(CLI) ] || ./$(CLI) run $$f --out $(WEB)/flights/$$f.csv --force >/dev/null; done
 	@echo "web-build: the station is in $(WEB)/"
 

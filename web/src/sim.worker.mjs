@@ -1,0 +1,109 @@
+// The station's simulation thread: libwise in WebAssembly, flown by LiveFlight and paced against
+// the monotonic clock, so that the page never waits for the physics.
+//
+// Messages in:  { type: 'reset', scenario } | { type: 'reset', trim: { speed, height } }
+//               { type: 'input', elevator, aileron, rudder, throttle } | { type: 'holds', holds }
+//               { type: 'warp', factor } | { type: 'pause', paused }
+// Messages out: { type: 'ready', hull, scenarios, version } | { type: 'reset', ... }
+//               { type: 'frame', rec, controls, events, warning, lag, worstLag, warp, paused, ... }
+//               { type: 'error', message }
+import { loadWise, wise8HullMesh } from './wise.mjs';
+import { LiveFlight } from './live.mjs';
+
+const TICK_MS = 4;     // how often the worker looks at the clock
+const POST_MS = 15;    // how often it sends the page a frame: about the display's rate
+const BUDGET_MS = 12;  // the most wall time one tick may spend stepping: the frame is 16.7 ms
+const RESYNC_S = 0.5;  // behind by more than this, the clock is re-anchored (and it is counted)
+
+let wise = null;
+let flight = null;
+let warp = 1;
+let paused = false;
+let anchorWall = 0;
+let anchorSim = 0;
+let worstLag = 0;
+let resyncs = 0;
+let sinceReset = 0;
+let lastPost = -1e9;
+
+function anchor() {
+  anchorWall = performance.now();
+  anchorSim = flight ? flight.time : 0;
+}
+
+function post(msg) { self.postMessage(msg); }
+
+function reset(what) {
+  try {
+    const d = flight.reset(what);
+    worstLag = 0;
+    resyncs = 0;
+    sinceReset = 0;
+    anchor();
+    post({ type: 'reset', ...d });
+  } catch (e) {
+    post({ type: 'error', message: `reset: ${e.message}` });
+  }
+}
+
+function tick() {
+  if (flight && flight.state) {
+    const now = performance.now();
+    let lag = 0;
+    if (!paused && !flight.stopped) {
+      const target = anchorSim + ((now - anchorWall) / 1000) * warp;
+      flight.advanceTo(target, BUDGET_MS);
+      lag = target - flight.time;
+      if (lag > RESYNC_S * warp) {
+        resyncs++;
+        anchor();
+      }
+      // The first half second after a reset includes the page's own start-up: not counted.
+      sinceReset += TICK_MS / 1000;
+      if (sinceReset > 0.5) worstLag = Math.max(worstLag, lag / warp);
+    }
+    if (now - lastPost >= POST_MS || flight.stopped) {
+      lastPost = now;
+      post({ type: 'frame', ...flight.snapshot(), lag, worstLag, resyncs, warp, paused, wall: now });
+    }
+  }
+  setTimeout(tick, TICK_MS);
+}
+
+self.onmessage = (ev) => {
+  const m = ev.data;
+  if (!flight) return;
+  try {
+    if (m.type === 'reset') reset(m);
+    else if (m.type === 'input') flight.setInput(m);
+    else if (m.type === 'holds') post({ type: 'holds', holds: flight.setHolds(m.holds) });
+    else if (m.type === 'warp') {
+      if (!(m.factor >= 0.25 && m.factor <= 16)) throw new RangeError('time-warp within 0.25x to 16x');
+      warp = m.factor;
+      anchor();
+      worstLag = 0;
+    } else if (m.type === 'pause') {
+      paused = !!m.paused;
+      anchor();
+    }
+  } catch (e) {
+    post({ type: 'error', message: e.message });
+  }
+};
+
+(async () => {
+  try {
+    wise = await loadWise();
+    flight = new LiveFlight(wise);
+    const scenarios = wise.builtinScenarios().map((name) => {
+      const sc = wise.scenario(name);
+      const r = { name, title: sc.title };
+      sc.destroy();
+      return r;
+    });
+    post({ type: 'ready', version: wise.version(), hull: wise8HullMesh(wise), scenarios });
+    setTimeout(tick, TICK_MS);
+  } catch (e) {
+    post({ type: 'error', message: `the simulation could not start: ${e.message}` });
+  }
+})();
