@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: wasm web web-build web-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -123,18 +123,13 @@ $(BUILD)/examples/%: examples/%.c $(STATIC)
 examples: $(EXAMPLES)
 
 # --- tests -----------------------------------------------------------------------------------
-# CMocka comes from pkg-config; as root on Debian it is installed on the spot.
+# What the tests need is listed in .ci/packages; make check installs the missing ones as root on
+# Debian (tests/deps.sh). The test programs themselves only need CMocka through pkg-config.
 deps-test:
 	@if ! command -v pkg-config >/dev/null 2>&1 || ! pkg-config --exists cmocka; then \
-	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
-	    echo "CMocka not found: installing libcmocka-dev and pkg-config with apt-get"; \
-	    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q libcmocka-dev pkg-config \
-	      || { echo "error: apt-get could not install libcmocka-dev"; exit 1; }; \
-	  else \
-	    echo "error: CMocka is needed for the tests and was not found with pkg-config."; \
-	    echo "       On Debian/Ubuntu: sudo apt-get install libcmocka-dev pkg-config"; \
-	    exit 1; \
-	  fi; \
+	  echo "error: CMocka is needed for the tests and was not found with pkg-config."; \
+	  echo "       On Debian/Ubuntu: sudo apt-get install libcmocka-dev pkg-config (or run make check as root)"; \
+	  exit 1; \
 	fi
 
 $(BUILD)/tests/%: tests/%.c tests/testutil.h $(STATIC) | deps-test
@@ -145,13 +140,16 @@ $(BUILD)/tests/%: tests/%.c tests/testutil.h $(STATIC) | deps-test
 test-run: $(TEST_BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; ./$$t; done
 
-check: deps-test
-	$(MAKE) --no-print-directory test-run
-	@echo "== the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer"
-	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
-	$(MAKE) --no-print-directory tsan-check datagen-check cli-check examples-check python-check header-check \
-	  symbols-check install-check abi-check
-	@echo "== all checks passed"
+# Every part runs, whatever the others do; the closing line counts passed, failed and skipped.
+CHECK_PARTS := test-run asan-check tsan-check datagen-check cli-check examples-check python-check header-check \
+  symbols-check install-check abi-check web-node-check web-browser-check
+check:
+	@sh tests/deps.sh .ci/packages
+	@sh tests/run_checks.sh "$(MAKE)" $(BUILD) $(CHECK_PARTS)
+
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+asan-check: deps-test
+	@$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" test-run
 
 # The threads test again under ThreadSanitizer: one craft shared by states stepping on four
 # threads, and whole scenarios in parallel, must show no data race. Skipped, saying so, where
@@ -165,7 +163,7 @@ tsan-check: deps-test
 	  TSAN_OPTIONS=halt_on_error=1 ./$(BUILD)/tsan/tests/test_threads >$(BUILD)/tsan/test_threads.log 2>&1 && \
 	  echo "tsan-check: no data race with one craft on four threads, nor with scenarios in parallel" || \
 	  { cat $(BUILD)/tsan/test_threads.log; echo "tsan-check: failed"; exit 1; }; \
-	else echo "tsan-check: ThreadSanitizer cannot run here; skipped"; fi
+	else sh tests/skip.sh $(BUILD) tsan-check "ThreadSanitizer cannot run on this kernel"; fi
 
 # The data generator refuses malformed files with file, line and reason.
 datagen-check: $(DATAGEN)
@@ -177,12 +175,12 @@ datagen-check: $(DATAGEN)
 PYTHON ?= $(if $(wildcard /usr/bin/python3),/usr/bin/python3,python3)
 python-check: $(BUILD)/libwise.so
 	@if command -v $(PYTHON) >/dev/null 2>&1; then \
-	  WISE_LIBRARY=$(CURDIR)/$(SHARED) $(PYTHON) -m unittest discover -s bindings/python/tests; \
+	  WISE_LIBRARY=$(CURDIR)/$(SHARED) WISE_CHECK_DIR=$(CURDIR)/$(BUILD)/check $(PYTHON) -m unittest discover -s bindings/python/tests; \
 	else echo "python-check: $(PYTHON) not found; the Python binding is not tested"; exit 1; fi
 
 # The wise program: help, bad input, output files.
 cli-check: $(CLI)
-	@sh tests/check_cli.sh $(CLI)
+	@BUILD=$(BUILD) sh tests/check_cli.sh $(CLI)
 
 # The examples run to the end, and the swapped-in propeller trims and holds the thesis' cruise.
 examples-check: $(EXAMPLES)
@@ -227,7 +225,7 @@ print-pydir:
 
 # The ABI against the committed baseline (abi/libwise.abi); only incompatible changes fail.
 abi-check: $(BUILD)/libwise.so
-	@sh tests/check_abi.sh $(SHARED) abi/libwise.abi abi/suppressions.abignore
+	@BUILD=$(BUILD) sh tests/check_abi.sh $(SHARED) abi/libwise.abi abi/suppressions.abignore
 
 abi-baseline: $(BUILD)/libwise.so
 	@mkdir -p abi
@@ -304,6 +302,28 @@ web-build: wasm $(CLI) web/node_modules/.package-lock.json
 	@cp web/node_modules/three/examples/jsm/controls/OrbitControls.js $(WEB)/js/
 	@for f in $(FLIGHTS); do [ $(WEB)/flights/$$f.csv -nt $(CLI) ] || ./$(CLI) run $$f --out $(WEB)/flights/$$f.csv --force >/dev/null; done
 	@echo "web-build: the station is in $(WEB)/"
+
+# The JavaScript binding and the station's parts under node, and the same scenarios flown natively
+# and in WebAssembly compared.
+$(BUILD)/native_summaries.json: tests/native_summaries.c $(STATIC)
+	@$(CC) $(ALL_CFLAGS) $< -o $(BUILD)/native_summaries $(ALL_LDFLAGS) $(STATIC) -lm
+	@./$(BUILD)/native_summaries > $@.tmp && mv $@.tmp $@
+
+WEB_TOOLS_MISSING = $(strip $(if $(shell command -v $(EMCC)),,emcc (Debian: emscripten)) \
+  $(if $(shell command -v node),,node) $(if $(shell command -v npm),,npm))
+web-node-check:
+	@if [ -n "$(WEB_TOOLS_MISSING)" ]; then sh tests/skip.sh $(BUILD) web-node-check "not found: $(WEB_TOOLS_MISSING)"; \
+	else $(MAKE) --no-print-directory web-build $(BUILD)/native_summaries.json && \
+	  cd web && WISE_WEB=$(WEB) WISE_NATIVE_SUMMARIES=$(BUILD)/native_summaries.json \
+	    node --test tests/wise.test.mjs tests/native.test.mjs tests/parts.test.mjs; fi
+
+# The station in headless Chromium (Debian's chromium, driven by playwright-core from npm).
+CHROMIUM ?= /usr/bin/chromium
+web-browser-check:
+	@if [ -n "$(WEB_TOOLS_MISSING)" ]; then sh tests/skip.sh $(BUILD) web-browser-check "not found: $(WEB_TOOLS_MISSING)"; \
+	elif [ ! -x "$(CHROMIUM)" ]; then sh tests/skip.sh $(BUILD) web-browser-check "no Chromium at $(CHROMIUM) (Debian: chromium)"; \
+	else $(MAKE) --no-print-directory web-build && \
+	  cd web && WISE_WEB=$(WEB) CHROMIUM=$(CHROMIUM) node --test --test-concurrency=1 tests/station.test.mjs; fi
 
 # Builds the station and serves it on localhost (PORT, default 8088) until Ctrl-C.
 PORT ?= 8088

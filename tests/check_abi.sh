@@ -5,7 +5,7 @@
 set -u
 lib=$1; base=$2; supp=${3:-}
 if ! command -v abidiff >/dev/null 2>&1; then
-    echo "abi-check: abidiff not found (Debian: apt-get install abigail-tools); skipped"; exit 0
+    sh "$(dirname "$0")/skip.sh" "${BUILD:-build}" abi-check "abidiff not found (Debian: apt-get install abigail-tools)"; exit 0
 fi
 if [ ! -f "$base" ]; then
     echo "abi-check: no baseline at $base (make abi-baseline writes one)"; exit 1

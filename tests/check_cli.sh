@@ -59,7 +59,7 @@ if command -v tovrmlx3d >/dev/null 2>&1; then
     if ! tovrmlx3d "$dir/out.x3d" > /dev/null 2> "$dir/x3d.err" || [ -s "$dir/x3d.err" ]; then
         echo "check-cli: tovrmlx3d does not read the scene cleanly:"; cat "$dir/x3d.err"; fails=$((fails + 1))
     else x3d_note="; tovrmlx3d reads the 3-D replay without a warning"; fi
-else x3d_note="; tovrmlx3d (Debian: view3dscene) not installed, the 3-D replay not read by a browser"; fi
+else sh "$(dirname "$0")/skip.sh" "${BUILD:-build}" x3d-browser "tovrmlx3d (Debian: view3dscene) not installed: the 3-D replay is not read by an X3D browser"; fi
 expect 2 "$dir/no/such.csv: cannot be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
 expect 2 "$dir/no/such.x3d: cannot be written" "$wise" run "$dir/mine.scn" --x3d "$dir/no/such.x3d"
 [ "$fails" -eq 0 ] || exit 1

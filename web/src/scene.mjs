@@ -225,7 +225,8 @@ function buildWorld(scene) {
 // The whole view: world, craft, cameras. update(pose) places the craft and the controls.
 export class StationScene {
   constructor(canvas, hull) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true });
+    // preserveDrawingBuffer: the picture can be read back (screenshots, the tests' pixel checks).
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true, preserveDrawingBuffer: true });
     this.renderer.setClearColor(0x000000, 0);
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.scene = new THREE.Scene();

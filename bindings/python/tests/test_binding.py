@@ -409,7 +409,13 @@ class TestPlots(unittest.TestCase):
         try:
             import matplotlib  # noqa: F401
         except ImportError:
-            self.skipTest("matplotlib is not installed (Debian: python3-matplotlib)")
+            reason = "matplotlib is not installed (Debian: python3-matplotlib)"
+            # make check counts it as a skipped part (tests/skip.sh's marker), never as passed.
+            if os.environ.get("WISE_CHECK_DIR"):
+                os.makedirs(os.environ["WISE_CHECK_DIR"], exist_ok=True)
+                with open(os.path.join(os.environ["WISE_CHECK_DIR"], "python-plots.skipped"), "w") as f:
+                    f.write(reason + "\n")
+            self.skipTest(reason)
         import subprocess
         script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "examples", "python",
                               "plot_flight.py")
