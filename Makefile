@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: bench-web wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -241,6 +241,12 @@ $(BUILD)/bench/%: bench/%.c bench/bench.h $(STATIC)
 
 bench: $(BENCH_BIN)
 	@set -e; for b in $(BENCH_BIN); do ./$$b; done
+	@if [ -z "$(WEB_TOOLS_MISSING)" ]; then $(MAKE) --no-print-directory bench-web; \
+	 else echo "bench-web: not run, not found: $(WEB_TOOLS_MISSING)"; fi
+
+# The station's frame rate and real-time lag in headless Chromium (CRUISE_SECONDS, default 60).
+bench-web: web-build
+	@cd web && WISE_WEB=$(WEB) CHROMIUM=$(CHROMIUM) node tests/measure.mjs
 
 # The WiSE-8's hydrostatic tables from its hull: run after changing data/wise8/hull.csv.
 $(BUILD)/tools/hydrotables: tools/hydrotables.c $(STATIC)

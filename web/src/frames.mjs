@@ -45,10 +45,10 @@ export function bodyToNed(q, v) {
 // alone. The cockpit turns with the craft. The static observers stand on the shore and turn to
 // follow the craft (the thesis' angles A, B, C: atan2 of the craft's position relative to each).
 const R = 30; // m from the CG: the whole 11.3 m span in a 60 deg field of view
-const UP = 4; // m above the CG
+const UP = 7; // m above the CG: high enough to see the wing's planform
 const ring = (deg) => ({ fwd: R * Math.cos((deg * Math.PI) / 180), right: R * Math.sin((deg * Math.PI) / 180), up: UP });
 export const OBSERVERS = [
-  { id: 'cockpit', label: 'Cockpit', key: '0', kind: 'cockpit', eye: { x: 3.2, y: 0, z: -1.25 } },
+  { id: 'cockpit', label: 'Cockpit', key: '0', kind: 'cockpit', eye: { x: 3.0, y: 0, z: -1.75 } },
   { id: 'front', label: 'Front', key: '1', kind: 'riding', at: ring(0) },
   { id: 'right-front', label: 'Right-front', key: '2', kind: 'riding', at: ring(45) },
   { id: 'right', label: 'Right', key: '3', kind: 'riding', at: ring(90) },
@@ -69,7 +69,8 @@ export const OBSERVERS = [
 export function observerView(obs, pos, psi, q) {
   if (obs.kind === 'cockpit') {
     const e = bodyToNed(q, obs.eye);
-    const ahead = bodyToNed(q, { x: 100, y: 0, z: obs.eye.z });
+    // The pilot looks a little down over the nose (5 deg), at the water ahead.
+    const ahead = bodyToNed(q, { x: 100, y: 0, z: obs.eye.z + 100 * Math.tan(5 * Math.PI / 180) });
     return { eye: add(pos, e), target: add(pos, ahead), up: bodyToNed(q, { x: 0, y: 0, z: -1 }), fov: 70 };
   }
   if (obs.kind === 'static') {

@@ -48,8 +48,8 @@ function frame(svg, id, x, title) {
   return g;
 }
 
-function readout(g, id, y = 40) {
-  el('rect', { x: -36, y: y - 15, width: 72, height: 20, rx: 3, class: 'readout-bg' }, g);
+function readout(g, id, y = 40, w = 72) {
+  el('rect', { x: -w / 2, y: y - 15, width: w, height: 20, rx: 3, class: 'readout-bg' }, g);
   return el('text', { id, x: 0, y, class: 'readout' }, g, '');
 }
 
@@ -89,7 +89,7 @@ export function createPanel(container) {
   const bankPointer = el('path', { d: 'M 0 -79 L -6 -68 L 6 -68 Z', class: 'pointer' }, ah);
   el('path', { d: 'M -50 0 L -15 0 L -8 8 L 0 0 L 8 8 L 15 0 L 50 0', class: 'aircraft' }, ah);
   el('circle', { r: 89, class: 'bezel-ring' }, ah);
-  const ahText = readout(ah, 'horizon-readout', 70);
+  const ahText = readout(ah, 'horizon-readout', 70, 104);
 
   // 3. Horizontal situation: the compass card turns; the lubber line is the heading.
   const hsi = frame(svg, 'hsi', at(2), 'HEADING');

@@ -36,8 +36,10 @@ function slab(corners, t) {
   return g;
 }
 
-// A control surface hinged on the line a -> b (body axes): returns the pivot, whose rotation
-// about its local x axis (the hinge, from a to b) is the deflection.
+// A control surface hinged on the line a -> b (body axes): returns the flap, whose rotation
+// about its local x axis (the hinge, from a to b) is the deflection. The flap sits in a fixed
+// pivot that lines its x axis up with the hinge, so that setting rotation.x turns it about the
+// hinge and nothing else.
 function hinged(parent, a, b, corners, t, mat) {
   const pivot = new THREE.Object3D();
   pivot.position.set(...a);
@@ -45,9 +47,11 @@ function hinged(parent, a, b, corners, t, mat) {
   pivot.quaternion.setFromUnitVectors(new THREE.Vector3(1, 0, 0), axis);
   const inv = pivot.quaternion.clone().invert();
   const local = corners.map(([x, y, z]) => new THREE.Vector3(x - a[0], y - a[1], z - a[2]).applyQuaternion(inv).toArray());
-  pivot.add(new THREE.Mesh(slab(local, t), mat));
+  const flap = new THREE.Object3D();
+  flap.add(new THREE.Mesh(slab(local, t), mat));
+  pivot.add(flap);
   parent.add(pivot);
-  return pivot;
+  return flap;
 }
 
 // The planform: a reverse-delta wing of S = 64 m^2 and b = 11.3 m (Table D.5), root chord 8.5 m

@@ -12,11 +12,11 @@ export const haveChromium = fs.existsSync(CHROMIUM);
 const ARGS = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
 
-export async function startStation() {
+export async function startStation(extraArgs = []) {
   const { chromium } = await import('playwright-core');
   const server = await serve(webDir, 0);
   const base = `http://127.0.0.1:${server.address().port}/`;
-  const browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: [...ARGS, ...extraArgs] });
   return {
     base,
     browser,
