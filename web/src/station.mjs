@@ -31,6 +31,7 @@ const ui = {
   replayPlaying: false,
   frames: [],
   displayLag: 0,
+  resetting: false,
   worstDisplayLag: 0,
   events: [],
 };
@@ -89,6 +90,10 @@ function reset(start) {
   ui.events = [];
   $('banner').hidden = true;
   send({ type: 'input', elevator: 0, aileron: 0, rudder: 0, throttle: null });
+  // Frames of the old flight still on their way are not shown: messages arrive in order, so
+  // everything before the worker's answer to this reset is the old flight.
+  ui.resetting = true;
+  ui.frame = null;
   send({ type: 'reset', ...start });
 }
 $('reset').addEventListener('click', () => reset({ scenario: $('scenario').value }));
@@ -298,11 +303,11 @@ worker.onmessage = (ev) => {
   } else if (m.type === 'reset') {
     status(`live: ${m.title}`);
     showHolds(m.holds);
-    ui.frame = null;
+    ui.resetting = false;
   } else if (m.type === 'holds') {
     showHolds(m.holds);
   } else if (m.type === 'frame') {
-    if (ui.frame && m.rec.time < ui.frame.rec.time - 1e-9) return; // a frame from before a reset
+    if (ui.resetting) return;
     ui.frame = m;
     for (const e of m.events) addEvent(`${e.name} at ${e.time.toFixed(2)} s, ${e.x.toFixed(0)} m, V ${e.V.toFixed(1)} m/s`);
     if (m.warning) {
@@ -314,6 +319,7 @@ worker.onmessage = (ev) => {
       $('power-value').textContent = `${Math.round(m.controls.power * 100)} %`;
     }
   } else if (m.type === 'error') {
+    ui.resetting = false;
     status(m.message);
     $('banner-text').textContent = m.message;
     $('banner').hidden = false;

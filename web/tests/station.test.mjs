@@ -98,6 +98,39 @@ test('bank hold at 15 deg: the heading turns at the rate of a 600 m turn', { ski
   await page.close();
 });
 
+test('a cruise trimmed at a typed V and H; a gamepad flies it; a craft rolled over says so and resets', { skip }, async () => {
+  const { page, errors } = await st.open('?scenario=cruise');
+  // A gamepad as the Gamepad API reports one: the left stick pulled back half way.
+  await page.evaluate(() => {
+    window.fakePad = { id: 'test pad', connected: true, axes: [0, 0, 0, 0], buttons: [] };
+    navigator.getGamepads = () => [window.fakePad];
+  });
+  await page.fill('#trim-speed', '35');
+  await page.fill('#trim-height', '3');
+  await page.click('#trim');
+  await page.waitForFunction(() => window.station.frame && Math.abs(window.station.frame.rec.airspeed - 35) < 0.01 &&
+    window.station.frame.rec.time > 1);
+  const a = await frame(page);
+  assert.ok(Math.abs(a.V - 35) < 0.05 && Math.abs(a.H - 3) < 0.05, `trimmed at V ${a.V}, H ${a.H}`);
+  const e0 = await page.evaluate(() => window.station.frame.controls.elevator);
+  await page.evaluate(() => { window.fakePad.axes = [0, 0.5, 0, 0]; }); // pulled back: nose up
+  await page.waitForTimeout(400);
+  const e1 = await page.evaluate(() => window.station.frame.controls.elevator);
+  assert.ok(e1 < e0 - 0.05, `the stick pulled back moves the elevator up: ${e0} -> ${e1} rad`);
+  await page.evaluate(() => { window.fakePad.axes = [1, 0, 0, 0]; }); // full right aileron: over on its back
+  await page.waitForFunction(() => !document.getElementById('banner').hidden, null, { timeout: 30000 });
+  assert.match(await page.textContent('#banner-text'), /in the water|wing tip|upside down|stopped/);
+  await page.evaluate(() => { window.fakePad.axes = [0, 0, 0, 0]; });
+  await page.click('#banner-reset');
+  await page.waitForFunction(() => document.getElementById('banner').hidden);
+  await waitSim(page, 1);
+  const b = await frame(page);
+  assert.equal(b.warning, null);
+  assert.ok(Math.abs(b.V - 35) < 0.1, `after the reset V ${b.V}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 // The CSV's row at a time, read independently of the station's reader.
 function csvRow(file, t) {
   const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
