@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: bench-web wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: fly-check bench-web wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -142,7 +142,7 @@ test-run: $(TEST_BIN)
 
 # Every part runs, whatever the others do; the closing line counts passed, failed and skipped.
 CHECK_PARTS := test-run asan-check tsan-check datagen-check cli-check examples-check python-check header-check \
-  symbols-check install-check abi-check web-node-check web-browser-check
+  symbols-check install-check abi-check fly-check web-node-check web-browser-check
 check:
 	@sh tests/deps.sh .ci/packages
 	@sh tests/run_checks.sh "$(MAKE)" $(BUILD) $(CHECK_PARTS)
@@ -177,6 +177,12 @@ python-check: $(BUILD)/libwise.so
 	@if command -v $(PYTHON) >/dev/null 2>&1; then \
 	  WISE_LIBRARY=$(CURDIR)/$(SHARED) WISE_CHECK_DIR=$(CURDIR)/$(BUILD)/check $(PYTHON) -m unittest discover -s bindings/python/tests; \
 	else echo "python-check: $(PYTHON) not found; the Python binding is not tested"; exit 1; fi
+
+# wise fly: real-time pacing, and a fake FlightGear on 127.0.0.1 (net_fdm in, net_ctrls out).
+fly-check: $(CLI) $(BUILD)/libwise.so
+	@if command -v $(PYTHON) >/dev/null 2>&1; then \
+	  WISE_LIBRARY=$(CURDIR)/$(SHARED) $(PYTHON) tests/check_fly.py $(CLI); \
+	else sh tests/skip.sh $(BUILD) fly-check "$(PYTHON) not found"; fi
 
 # The wise program: help, bad input, output files.
 cli-check: $(CLI)

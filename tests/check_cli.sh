@@ -9,15 +9,23 @@ dir=$(mktemp -d "${TMPDIR:-/tmp}/wise-cli.XXXXXX")
 trap 'rm -rf "$dir"' EXIT
 fails=0
 # expect CODE PATTERN COMMAND...: the exit code and a fixed string in stdout+stderr
+ran=0
 expect() {
-    code=$1; pat=$2; shift 2
+    code=$1; pat=$2; shift 2; ran=$((ran + 1))
     "$@" > "$dir/out" 2>&1; rc=$?
     if [ "$rc" -ne "$code" ]; then echo "check-cli: '$*' exited $rc, expected $code"; cat "$dir/out"; fails=$((fails + 1)); return; fi
     if ! grep -qF -- "$pat" "$dir/out"; then echo "check-cli: '$*' lacks '$pat':"; cat "$dir/out"; fails=$((fails + 1)); fi
 }
 expect 0 "commands:" "$wise" --help
 expect 2 "usage: wise COMMAND" "$wise"
-expect 2 "unknown command 'fly'" "$wise" fly
+expect 2 "unknown command 'hover'" "$wise" hover
+expect 2 "which flight?" "$wise" fly
+expect 0 "--controls udp:[HOST:]PORT" "$wise" fly --help
+expect 2 "--controls wants udp:PORT or udp:HOST:PORT, not 'tcp:5501'" "$wise" fly cruise --controls tcp:5501
+expect 2 "--fgfs wants HOST:PORT, not 'localhost'" "$wise" fly cruise --fgfs localhost
+expect 2 "--origin wants LAT,LON,ELEV[,AZ]" "$wise" fly cruise --origin 95,0,0
+expect 2 "outside 0.01 to 1000" "$wise" fly cruise --rate 0
+expect 0 "flown: 0.500 s of simulated time" "$wise" fly cruise --end 0.5 --rate 50
 expect 0 "turn-open-loop" "$wise" run --help
 expect 0 "--turn-rate" "$wise" trim --help
 expect 0 "wise modes" "$wise" modes --help
@@ -63,4 +71,4 @@ else sh "$(dirname "$0")/skip.sh" "${BUILD:-build}" x3d-browser "tovrmlx3d (Debi
 expect 2 "$dir/no/such.csv: cannot be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
 expect 2 "$dir/no/such.x3d: cannot be written" "$wise" run "$dir/mine.scn" --x3d "$dir/no/such.x3d"
 [ "$fails" -eq 0 ] || exit 1
-echo "check-cli: 31 command lines behave as documented${x3d_note}"
+echo "check-cli: $ran command lines behave as documented${x3d_note}"

@@ -29,5 +29,6 @@
 #include "run.h"
 #include "scenario.h"
 #include "scene.h"
+#include "net.h"
 
 #endif /* WISE_WISE_H */

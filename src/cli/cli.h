@@ -7,6 +7,11 @@
 
 int cmd_trim(int argc, char **argv, int modes);
 int cmd_run(int argc, char **argv);
+int cmd_fly(int argc, char **argv);
+
+/* A shipped scenario by name, or a scenario file; prints why not (as 'wise COMMAND: ...') and
+ * returns 0. */
+int cli_load_scenario(const char *command, const char *name, wise_scenario **out);
 
 /* The craft options every command shares (--thrust, --hydro, --sea-level): the table entries
  * and their reading into WiSE-8 options. */

@@ -40,15 +40,6 @@ static int same_file(const char *a, const char *b)
     return a && b && stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-static int is_builtin(const char *name)
-{
-    size_t i;
-    const char *b;
-    for (i = 0; (b = wise_scenario_builtin_name(i)) != NULL; i++)
-        if (strcmp(b, name) == 0) return 1;
-    return 0;
-}
-
 int cmd_run(int argc, char **argv)
 {
     cli_option o[] = {{"out", 1, NULL}, {"x3d", 1, NULL}, {"force", 0, NULL}, {"help", 0, NULL}};
@@ -60,7 +51,6 @@ int cmd_run(int argc, char **argv)
     size_t i;
     wise_scenario *sc = NULL;
     wise_summary sum = wise_summary_default();
-    wise_error_info err = wise_error_info_default();
     wise_status st;
     if (!cli_parse(argc, argv, 2, o, n, pos, 1, &npos, "run")) return 2;
     if (cli_get(o, n, "help")) {
@@ -85,22 +75,7 @@ int cmd_run(int argc, char **argv)
             return 2;
         }
     }
-    if (is_builtin(pos[0])) {
-        st = wise_scenario_builtin(pos[0], &sc);
-    } else {
-        st = wise_scenario_load(pos[0], &sc, &err);
-        if (st == WISE_E_IO && !strchr(pos[0], '/') && !strchr(pos[0], '.')) {
-            fprintf(stderr, "wise run: '%s' is neither a shipped case (takeoff, cruise, turn, turn-open-loop, landing) nor a file\n",
-                    pos[0]);
-            return 2;
-        }
-    }
-    if (st != WISE_OK) {
-        if (err.message[0] && err.line > 0) fprintf(stderr, "wise run: %s:%ld: %s\n", err.source, err.line, err.message);
-        else if (err.message[0]) fprintf(stderr, "wise run: %s: %s\n", err.source, err.message);
-        else fprintf(stderr, "wise run: %s: %s\n", pos[0], wise_status_str(st));
-        return 2;
-    }
+    if (!cli_load_scenario("run", pos[0], &sc)) return 2;
     if (x3d && (st = wise_sink_x3d(x3d, force, &replay)) != WISE_OK) {
         if (st == WISE_E_EXISTS) fprintf(stderr, "wise run: %s (or %s.part) exists; not replacing it (add --force to)\n", x3d, x3d);
         else if (st == WISE_E_IO) fprintf(stderr, "wise run: %s: cannot be written (does its folder exist?)\n", x3d);

@@ -13,6 +13,7 @@ static const char help[] =
     "                  scenario file), write its time history and print a summary\n"
     "  trim            trim steady level flight, a coordinated turn, or rest on the water\n"
     "  modes           trim, then the craft's linear modes about that condition\n"
+    "  fly CASE|FILE   fly a scenario in real time, to and from FlightGear over UDP\n"
     "  version         the library's version\n"
     "\n"
     "'wise COMMAND --help' explains each command and its options. Units: SI, angles in degrees\n"
@@ -32,6 +33,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "trim") == 0) return cmd_trim(argc, argv, 0);
     if (strcmp(cmd, "modes") == 0) return cmd_trim(argc, argv, 1);
     if (strcmp(cmd, "run") == 0) return cmd_run(argc, argv);
+    if (strcmp(cmd, "fly") == 0) return cmd_fly(argc, argv);
     fprintf(stderr, "wise: unknown command '%s' (see 'wise --help')\n", cmd);
     return 2;
 }

@@ -1,0 +1,288 @@
+/* wise fly: a scenario flown in real time (or a multiple of it), its state sent to FlightGear and
+ * FlightGear's controls taken in, over UDP. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "cli.h"
+#include "udp.h"
+
+static const char fly_help[] =
+    "usage: wise fly CASE|FILE [--rate FACTOR] [--end S] [--fgfs HOST:PORT] [--fdm-rate HZ]\n"
+    "                [--controls udp:[HOST:]PORT] [--timeout S] [--origin LAT,LON,ELEV[,AZ]]\n"
+    "                [--out FILE.csv] [--force]\n"
+    "\n"
+    "Flies a scenario (as 'wise run' takes it) paced against the clock, until its end, --end or\n"
+    "Ctrl-C, and then says how far the simulation ever fell behind the clock.\n"
+    "\n"
+    "  --rate FACTOR      simulated seconds per second of wall time (default 1: real time)\n"
+    "  --end S            stop at S seconds of simulated time instead of the scenario's end\n"
+    "  --fgfs HOST:PORT   send FlightGear's net_fdm packets there (fgfs --fdm=null\n"
+    "                     --native-fdm=socket,in,60,,PORT,udp)\n"
+    "  --fdm-rate HZ      packets per second of wall time (default 60)\n"
+    "  --controls udp:[HOST:]PORT\n"
+    "                     take FlightGear's stick, pedals and throttle from its net_ctrls packets\n"
+    "                     (fgfs --native-ctrls=socket,out,60,THIS_HOST,PORT,udp); the stick adds to\n"
+    "                     the scenario's controls, the throttle replaces its power; the scenario's\n"
+    "                     pilot holds stay on beside them\n"
+    "  --timeout S        after S seconds without a packet (default 0.5) hold the last controls,\n"
+    "                     and say so\n"
+    "  --origin LAT,LON,ELEV[,AZ]\n"
+    "                     where the local frame lies: degrees north and east, the water's elevation\n"
+    "                     (m), the true bearing of x (deg); default Lake Berryessa, 38.60,-122.23,134,0\n"
+    "  --out FILE.csv     record the time history (closed cleanly on Ctrl-C)\n"
+    "  --force            replace FILE.csv if it exists\n";
+
+#define PERIOD 0.01 /* s: the control computer's period, the pilot's 100 Hz */
+
+static volatile sig_atomic_t interrupted;
+static void on_sigint(int sig) { (void)sig; interrupted = 1; }
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void sleep_until(double t)
+{
+    struct timespec ts;
+    ts.tv_sec = (time_t)floor(t);
+    ts.tv_nsec = (long)((t - floor(t)) * 1e9);
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR && !interrupted) {
+    }
+}
+
+static int parse_origin(const char *s, wise_geo_origin *o)
+{
+    double v[4] = {0, 0, 0, 0};
+    int n = 0;
+    char *end;
+    const char *p = s;
+    while (n < 4) {
+        v[n++] = strtod(p, &end);
+        if (end == p || !isfinite(v[n - 1])) return 0;
+        if (*end == '\0') break;
+        if (*end != ',') return 0;
+        p = end + 1;
+    }
+    if (n < 3 || *end != '\0' || fabs(v[0]) > 89 || fabs(v[1]) > 180) return 0;
+    o->latitude = v[0] * 3.14159265358979323846 / 180;
+    o->longitude = v[1] * 3.14159265358979323846 / 180;
+    o->elevation = v[2];
+    o->azimuth = v[3] * 3.14159265358979323846 / 180;
+    return 1;
+}
+
+typedef struct controls_in {
+    cli_udp udp;
+    int on;             /* --controls given */
+    int have;           /* a good packet has come */
+    int silent;         /* the timeout has been announced */
+    double last_wall;   /* when the last good packet came */
+    wise_fg_controls fg;
+    long used, short_or_long, version, garbage;
+} controls_in;
+
+/* Reads every packet waiting; the last good one wins. */
+static void poll_controls(controls_in *c, double t, double wall, double timeout)
+{
+    unsigned char b[2048];
+    long n;
+    while ((n = cli_udp_recv(&c->udp, b, sizeof b)) >= 0) {
+        wise_fg_controls fg = wise_fg_controls_default();
+        if (n != WISE_FG_CTRLS_SIZE) { c->short_or_long++; continue; }
+        if (b[0] != 0 || b[1] != 0 || b[2] != 0 || b[3] != WISE_FG_CTRLS_VERSION) { c->version++; continue; }
+        if (wise_fg_ctrls_decode(b, (size_t)n, &fg) != WISE_OK) { c->garbage++; continue; }
+        if (!c->have) fprintf(stderr, "wise fly: controls from FlightGear from t = %.3f s\n", t);
+        else if (fabs(fg.throttle - c->fg.throttle) > 0.02)
+            fprintf(stderr, "wise fly: controls: throttle %.3f at t = %.3f s\n", fg.throttle, t);
+        if (c->silent) fprintf(stderr, "wise fly: controls: receiving again at t = %.3f s\n", t);
+        c->fg = fg;
+        c->have = 1;
+        c->silent = 0;
+        c->last_wall = wall;
+        c->used++;
+    }
+    if (c->have && !c->silent && wall - c->last_wall > timeout) {
+        fprintf(stderr, "wise fly: controls: nothing from FlightGear for %.1f s at t = %.3f s; holding the last controls\n",
+                timeout, t);
+        c->silent = 1;
+    }
+}
+
+static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* No "-0.0" in what is printed with k decimals. */
+static double nz(double v, int k) { return fabs(v) < 0.5 * pow(10.0, -k) ? 0.0 : v; }
+
+int cmd_fly(int argc, char **argv)
+{
+    cli_option o[] = {{"rate", 1, NULL}, {"end", 1, NULL}, {"fgfs", 1, NULL}, {"fdm-rate", 1, NULL},
+                      {"controls", 1, NULL}, {"timeout", 1, NULL}, {"origin", 1, NULL}, {"out", 1, NULL},
+                      {"force", 0, NULL}, {"help", 0, NULL}};
+    const int n = (int)(sizeof o / sizeof o[0]);
+    const char *pos[1], *s;
+    int npos, rc = 0, j;
+    double rate = 1, fdm_rate = 60, timeout = 0.5, t_end, t0, wall0, worst = 0, t;
+    long k, overruns = 0, periods = 0, steps_per;
+    wise_scenario *sc = NULL;
+    wise_scenario_info info = wise_scenario_info_default();
+    wise_pilot_def pd = wise_pilot_def_default();
+    wise_craft_def def = wise_craft_def_default();
+    wise_geo_origin origin = wise_geo_origin_default();
+    wise_control_law law = wise_control_law_default();
+    wise_sink fdm = wise_sink_default(), csv = wise_sink_default();
+    wise_craft *craft = NULL;
+    wise_state *state = NULL;
+    wise_schedule *sched = NULL;
+    wise_controls base, u;
+    controls_in in;
+    wise_status st;
+    memset(&in, 0, sizeof in);
+    in.udp.fd = -1;
+    if (!cli_parse(argc, argv, 2, o, n, pos, 1, &npos, "fly")) return 2;
+    if (cli_get(o, n, "help")) {
+        fputs(fly_help, stdout);
+        return 0;
+    }
+    if (npos != 1) {
+        fprintf(stderr, "wise fly: which flight? (see 'wise fly --help')\n");
+        return 2;
+    }
+    if ((s = cli_get(o, n, "rate")) && !cli_number(s, "--rate", 0.01, 1000, &rate)) return 2;
+    if ((s = cli_get(o, n, "fdm-rate")) && !cli_number(s, "--fdm-rate", 0.1, 1000, &fdm_rate)) return 2;
+    if ((s = cli_get(o, n, "timeout")) && !cli_number(s, "--timeout", 0.01, 3600, &timeout)) return 2;
+    if ((s = cli_get(o, n, "origin")) && !parse_origin(s, &origin)) {
+        fprintf(stderr, "wise fly: --origin wants LAT,LON,ELEV[,AZ] in degrees and metres (latitude within +-89)\n");
+        return 2;
+    }
+    if (!cli_load_scenario("fly", pos[0], &sc)) return 2;
+    wise_scenario_get_info(sc, &info);
+    t_end = info.t_end;
+    if ((s = cli_get(o, n, "end")) && !cli_number(s, "--end", 0.01, 1e6, &t_end)) { rc = 2; goto done; }
+    if ((s = cli_get(o, n, "controls")) != NULL) {
+        if (!cli_udp_bind(&in.udp, s, "--controls")) { rc = 2; goto done; }
+        in.on = 1;
+    }
+    if ((st = wise_scenario_setup(sc, &craft, &state)) != WISE_OK || (st = wise_scenario_schedule(sc, &sched)) != WISE_OK) {
+        fprintf(stderr, "wise fly: %s: %s\n", wise_scenario_name(sc), wise_status_str(st));
+        rc = 1;
+        goto done;
+    }
+    wise_craft_get_def(craft, &def);
+    wise_scenario_pilot(sc, &pd);
+    if (info.pilot && (st = wise_pilot_create(&pd, &def.limits, &law)) != WISE_OK) {
+        fprintf(stderr, "wise fly: the scenario's pilot: %s\n", wise_status_str(st));
+        rc = 1;
+        goto done;
+    }
+    if ((s = cli_get(o, n, "fgfs")) != NULL) {
+        char host[256];
+        int port;
+        if (!cli_host_port(s, host, sizeof host, &port)) {
+            fprintf(stderr, "wise fly: --fgfs wants HOST:PORT, not '%s'\n", s);
+            rc = 2;
+            goto done;
+        }
+        /* The sink counts simulated time: so many packets per wall second at this rate. */
+        if ((st = wise_sink_fgfs(host, port, fdm_rate * rate, &origin, &def.limits, &fdm)) != WISE_OK) {
+            fprintf(stderr, "wise fly: --fgfs %s: %s\n", s, st == WISE_E_ARGUMENT ? "the host is not known" : wise_status_str(st));
+            rc = 2;
+            goto done;
+        }
+    }
+    if ((s = cli_get(o, n, "out")) != NULL && (st = wise_sink_csv(s, cli_get(o, n, "force") != NULL, &csv)) != WISE_OK) {
+        if (st == WISE_E_EXISTS) fprintf(stderr, "wise fly: %s (or %s.part) exists; not replacing it (add --force to replace it)\n", s, s);
+        else fprintf(stderr, "wise fly: %s: cannot be written (does its folder exist?)\n", s);
+        rc = 2;
+        goto done;
+    }
+    signal(SIGINT, on_sigint);
+    wise_state_get_controls(state, &base);
+    wise_state_get_time(state, &t0);
+    steps_per = lround(PERIOD / fmin(info.dt, PERIOD));
+    if (steps_per < 1) steps_per = 1;
+    printf("wise fly: %s at %g x real time to t = %g s%s%s; Ctrl-C stops\n", wise_scenario_name(sc), rate, t_end,
+           fdm.write ? ", sending net_fdm" : "", in.on ? ", taking net_ctrls" : "");
+    fflush(stdout);
+    wall0 = now_s();
+    t = t0;
+    for (k = 0; t < t_end - 1e-9 && !interrupted; k++) {
+        double wall = now_s(), late;
+        wise_record rec;
+        t = t0 + (double)k * PERIOD;
+        /* The state of time t goes out now: how late is that against the wall clock? */
+        late = wall - (wall0 + (t - t0) / rate);
+        if (late > worst) worst = late;
+        if (in.on) poll_controls(&in, t, wall, timeout);
+        wise_schedule_eval(sched, t + 0.5 * PERIOD, &base, &u);
+        if (in.have) {
+            wise_controls fg;
+            wise_fg_controls_map(&in.fg, &def.limits, &fg);
+            u.elevator = clampd(u.elevator + fg.elevator, def.limits.elevator_min, def.limits.elevator_max);
+            u.aileron = clampd(u.aileron + fg.aileron, def.limits.aileron_min, def.limits.aileron_max);
+            u.rudder = clampd(u.rudder + fg.rudder, def.limits.rudder_min, def.limits.rudder_max);
+            u.power = fg.power;
+        }
+        if (law.update) {
+            wise_condition c = wise_condition_default();
+            wise_controls out;
+            wise_state_set_controls(state, u);
+            if (wise_craft_condition(craft, state, &c) == WISE_OK && wise_control_law_update(&law, &c, PERIOD, &u, &out) == WISE_OK)
+                u = out;
+        }
+        rec.size = sizeof rec;
+        if ((st = wise_state_set_controls(state, u)) == WISE_OK && (st = wise_record_state(craft, state, &rec)) == WISE_OK) {
+            if (fdm.write) fdm.write(fdm.ctx, &rec);
+            if (csv.write && k % (long)fmax(1.0, lround(1.0 / (info.output_rate * PERIOD))) == 0 && (st = csv.write(csv.ctx, &rec)) != WISE_OK) {
+                fprintf(stderr, "wise fly: the time history could not be written: %s\n", wise_status_str(st));
+                rc = 1;
+                break;
+            }
+        }
+        for (j = 0; j < steps_per && st == WISE_OK; j++) st = wise_step(craft, state, PERIOD / (double)steps_per);
+        if (st != WISE_OK) {
+            fprintf(stderr, "wise fly: the flight stopped at %.3f s: %s\n", t, wise_status_str(st));
+            rc = 1;
+            break;
+        }
+        periods++;
+        t = t0 + (double)(k + 1) * PERIOD;
+        /* The next period is due when this one ends on the wall clock: finishing after that is an
+         * overrun, and the next period starts at once. */
+        if (now_s() > wall0 + (t - t0) / rate) overruns++;
+        else sleep_until(wall0 + (t - t0) / rate);
+    }
+    {
+        double wall = now_s() - wall0;
+        wise_record rec;
+        rec.size = sizeof rec;
+        wise_state_get_time(state, &t);
+        if (interrupted) printf("stopped by Ctrl-C at t = %.3f s\n", t);
+        printf("flown: %.3f s of simulated time in %.3f s of wall time (%.3f x real time)\n", t - t0, wall, (t - t0) / wall);
+        printf("worst lag behind the clock: %.3f ms; periods finished late: %ld of %ld\n", worst * 1e3, overruns, periods);
+        if (in.on)
+            printf("controls: %ld packets used, %ld ignored (%ld of another size, %ld of another version, %ld garbage)\n",
+                   in.used, in.short_or_long + in.version + in.garbage, in.short_or_long, in.version, in.garbage);
+        if (wise_record_state(craft, state, &rec) == WISE_OK)
+            printf("end: t %.3f s, V %.3f m/s, H %.3f m, x %.1f m, y %.1f m, heading %.1f deg, bank %.1f deg\n", rec.time,
+                   rec.airspeed, nz(rec.height, 3), nz(rec.pos_ned.x, 1), nz(rec.pos_ned.y, 1), nz(rec.heading_deg >= 359.95 ? rec.heading_deg - 360 : rec.heading_deg, 1),
+                   nz(rec.bank_deg, 1));
+    }
+done:
+    wise_sink_close(&csv);
+    wise_sink_close(&fdm);
+    cli_udp_close(&in.udp);
+    wise_control_law_release(&law);
+    wise_schedule_destroy(sched);
+    wise_state_destroy(state);
+    wise_craft_destroy(craft);
+    wise_scenario_destroy(sc);
+    return rc;
+}
