@@ -54,11 +54,24 @@ if [ "$(cat "$dir/out.csv")" != "keep me" ]; then echo "check-cli: an existing o
 expect 0 "time history: $dir/out.csv" "$wise" run "$dir/mine.scn" --out "$dir/out.csv" --force
 if ! head -1 "$dir/out.csv" | grep -q "time \[s\]"; then echo "check-cli: --force did not write the history"; fails=$((fails + 1)); fi
 echo "keep me too" > "$dir/out.x3d"
-expect 2 "out.x3d (or $dir/out.x3d.part) exists" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d"
+expect 2 "out.x3d exists; not replacing it (add --force to replace it)" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d"
 if [ "$(cat "$dir/out.x3d")" != "keep me too" ]; then echo "check-cli: an existing replay file was changed"; fails=$((fails + 1)); fi
 cp "$dir/mine.scn" "$dir/keep.scn"
 expect 2 "is the scenario file itself" "$wise" run "$dir/keep.scn" --out "$dir/./keep.scn" --force
 if ! cmp -s "$dir/mine.scn" "$dir/keep.scn"; then echo "check-cli: the scenario file was written over"; fails=$((fails + 1)); fi
+# Output that cannot be completed is an error, and nothing claims it was written.
+mkdir "$dir/adir"
+expect 2 "adir: the time history could not be written" "$wise" run "$dir/mine.scn" --out "$dir/adir" --force
+if grep -q "time history:" "$dir/out" || [ ! -d "$dir/adir" ]; then echo "check-cli: a folder given as --out was claimed written or lost"; fails=$((fails + 1)); fi
+expect 2 "the 3-D replay could not be written" "$wise" run "$dir/mine.scn" --x3d "$dir/adir" --force
+if grep -q "3-D replay:" "$dir/out"; then echo "check-cli: a replay not written was claimed"; fails=$((fails + 1)); fi
+expect 2 "--out needs a file name" "$wise" run "$dir/mine.scn" --out ""
+# A FILE.part that a killed run left: named, kept, and replaced with --force.
+echo "half" > "$dir/killed.csv.part"
+expect 2 "killed.csv.part exists, left by a run that was stopped" "$wise" run "$dir/mine.scn" --out "$dir/killed.csv"
+if [ "$(cat "$dir/killed.csv.part")" != "half" ]; then echo "check-cli: a .part file was touched without --force"; fails=$((fails + 1)); fi
+expect 0 "time history: $dir/killed.csv" "$wise" run "$dir/mine.scn" --out "$dir/killed.csv" --force
+if [ -e "$dir/killed.csv.part" ] || ! head -1 "$dir/killed.csv" | grep -q "time \[s\]"; then echo "check-cli: --force did not replace the .part"; fails=$((fails + 1)); fi
 expect 2 "name the same file" "$wise" run "$dir/mine.scn" --out "$dir/same" --x3d "$dir/same"
 expect 0 "3-D replay: $dir/out.x3d" "$wise" run "$dir/mine.scn" --x3d "$dir/out.x3d" --force
 if ! grep -q "<OrientationInterpolator DEF='attitude'" "$dir/out.x3d"; then echo "check-cli: --x3d did not write the scene"; fails=$((fails + 1)); fi
@@ -68,7 +81,7 @@ if command -v tovrmlx3d >/dev/null 2>&1; then
         echo "check-cli: tovrmlx3d does not read the scene cleanly:"; cat "$dir/x3d.err"; fails=$((fails + 1))
     else x3d_note="; tovrmlx3d reads the 3-D replay without a warning"; fi
 else sh "$(dirname "$0")/skip.sh" "${BUILD:-build}" x3d-browser "tovrmlx3d (Debian: view3dscene) not installed: the 3-D replay is not read by an X3D browser"; fi
-expect 2 "$dir/no/such.csv: cannot be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
+expect 2 "$dir/no/such.csv: the time history could not be written" "$wise" run "$dir/mine.scn" --out "$dir/no/such.csv"
 expect 2 "$dir/no/such.x3d: cannot be written" "$wise" run "$dir/mine.scn" --x3d "$dir/no/such.x3d"
 [ "$fails" -eq 0 ] || exit 1
 echo "check-cli: $ran command lines behave as documented${x3d_note}"

@@ -115,16 +115,19 @@ static void test_file_rules(void **state)
     assert_string_equal(doc, "precious\n");
     free(doc);
     remove(path);
-    /* FILE.part is somebody's: never clobbered */
+    /* FILE.part (a killed run's leftover) is kept unless replacing was asked for */
     snprintf(part, sizeof part, "%s.part", path);
     f = fopen(part, "w");
     fputs("mine\n", f);
     fclose(f);
-    assert_status(wise_sink_x3d(path, 1, &sink), WISE_E_EXISTS);
-    assert_status(wise_sink_csv(path, 1, &sink), WISE_E_EXISTS);
+    assert_status(wise_sink_x3d(path, 0, &sink), WISE_E_EXISTS);
+    assert_status(wise_sink_csv(path, 0, &sink), WISE_E_EXISTS);
     doc = test_read_file(part, NULL);
     assert_string_equal(doc, "mine\n");
     free(doc);
+    assert_ok(wise_sink_x3d(path, 1, &sink));
+    wise_sink_close(&sink);
+    assert_null(fopen(part, "r")); /* replaced, and a sink without records leaves nothing */
     remove(part);
     /* no directory: an I/O error, and nothing left behind */
     assert_status(wise_sink_x3d("/nonexistent-dir/x.x3d", 1, &sink), WISE_E_IO);

@@ -14,11 +14,11 @@ extern "C" {
 #endif
 
 #define WISE_VERSION_MAJOR 0
-#define WISE_VERSION_MINOR 1
+#define WISE_VERSION_MINOR 2
 #define WISE_VERSION_PATCH 0
 /* major*10000 + minor*100 + patch, comparable with wise_version(). */
 #define WISE_VERSION_NUMBER (WISE_VERSION_MAJOR * 10000 + WISE_VERSION_MINOR * 100 + WISE_VERSION_PATCH)
-#define WISE_VERSION_STRING "0.1.0"
+#define WISE_VERSION_STRING "0.2.0"
 
 #if defined(_WIN32) && defined(WISE_BUILD_DLL)
 #define WISE_API __declspec(dllexport)
@@ -51,7 +51,8 @@ extern "C" {
     X(WISE_E_EXISTS, -17, "the output file exists and overwriting was not asked for")         \
     X(WISE_E_STOPPED, -18, "a user callback asked to stop")                                   \
     X(WISE_E_NOSOLUTION, -19, "no physical solution exists for the requested condition")      \
-    X(WISE_E_LIMIT, -20, "a stated size limit was exceeded")
+    X(WISE_E_LIMIT, -20, "a stated size limit was exceeded")                                  \
+    X(WISE_E_STALLED, -21, "the time could not advance: the step is below its resolution")
 
 /* A status: WISE_OK (0) or one of the negative WISE_E_* codes. An int, so that it is the same
  * type from C, C++ and ctypes. */

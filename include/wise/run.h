@@ -199,16 +199,25 @@ typedef struct wise_record {
     double turn_rate_dps;      /* deg/s */
 } wise_record;
 
-/* A sink for records. */
+/* A sink for records. Append-only; start from wise_sink_default(). */
 typedef struct wise_sink {
     size_t size;
     void *ctx;
     wise_status (*write)(void *ctx, const wise_record *rec);
-    void (*close)(void *ctx); /* optional: flush and free */
+    void (*close)(void *ctx); /* optional: free (and, if finish was not called, finish quietly) */
+    /* --- since 0.2.0 --- */
+    wise_status (*finish)(void *ctx); /* optional: complete the output (flush, rename into place)
+                                         and say whether it was written */
 } wise_sink;
 
 /* An empty sink table with size set. */
 WISE_API wise_sink wise_sink_default(void);
+
+/* Completes a sink's output and says whether it was written (its finish callback), then closes
+ * and clears it. Errors: the sink's own (the library's file sinks: WISE_E_IO when the file could
+ * not be written, closed or renamed into place: a full disk, a folder in the way). NULL, or an
+ * empty sink, gives WISE_OK. */
+WISE_API wise_status wise_sink_finish(wise_sink *sink);
 
 /* The record of a state on a craft (what a run records). rec->size must be set. Errors: as
  * wise_craft_forces, WISE_E_SIZE. */
@@ -216,8 +225,11 @@ WISE_API wise_status wise_record_state(const wise_craft *craft, const wise_state
 
 /* A sink that writes CSV to path: a header naming each column with its unit, one row per
  * record. It refuses to replace an existing file unless overwrite is nonzero, and writes to a
- * temporary FILE.part renamed into place when closed, so an interrupted run leaves no half file.
- * Errors: WISE_E_NULL, WISE_E_EXISTS (the file, or FILE.part, exists), WISE_E_IO, WISE_E_NOMEM. */
+ * temporary FILE.part renamed into place when finished, so an interrupted run leaves no half
+ * file. A FILE.part left by a run that was killed is refused too, and replaced when overwrite is
+ * nonzero. Errors: WISE_E_NULL, WISE_E_ARGUMENT (an empty path), WISE_E_EXISTS (the file, or
+ * FILE.part, exists), WISE_E_IO, WISE_E_NOMEM. wise_sink_finish() reports whether the file was
+ * written. */
 WISE_API wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out);
 
 /* Closes a sink (its close callback) and clears it. NULL is a no-op. */
@@ -245,10 +257,20 @@ typedef struct wise_run_def {
     size_t nevents;                 /* at most 16 */
     const wise_sink *sink;          /* may be NULL */
     double output_rate;             /* records per second (0: none); the first at the start */
+    /* --- since 0.2.0: a library built before these fields takes their defaults --- */
+    long max_steps;                 /* the step budget: accepted and rejected steps at most, > 0;
+                                       default WISE_RUN_MAX_STEPS */
+    /* optional: called after every accepted step with the time reached; anything but WISE_OK
+     * stops the run there with WISE_E_STOPPED (a host's Ctrl-C, a watchdog) */
+    wise_status (*progress)(void *ctx, double time);
+    void *progress_ctx;             /* passed to progress */
 } wise_run_def;
 
+/* The default step budget: 100 million steps, a few minutes of computing for the WiSE-8. */
+#define WISE_RUN_MAX_STEPS 100000000L
+
 /* RK4 at 1 ms, RK45 tolerances 1e-8 relative and 1e-9 absolute, steps up to 0.05 s, no schedule,
- * law, events or sink; t_end 0 (set it). */
+ * law, events or sink, the default step budget; t_end 0 (set it). */
 WISE_API wise_run_def wise_run_def_default(void);
 
 #define WISE_MAX_EVENT_HITS 32
@@ -276,8 +298,14 @@ WISE_API wise_run_result wise_run_result_default(void);
  * in force are in each record and, at the end, in result->controls; so a run may be continued by
  * another from the same base. Errors: WISE_E_NULL,
  * WISE_E_SIZE, WISE_E_NONFINITE, WISE_E_RANGE (t_end not after the state's time, dt, tolerances,
- * integrator, too many events, a schedule outside the craft's limits), the control law's, the
- * sink's and the step's errors, WISE_E_NOCONVERGE (RK45 step below 1e-12 s). */
+ * integrator, too many events, a schedule outside the craft's limits, max_steps not positive),
+ * the control law's, the sink's and the step's errors, WISE_E_NOCONVERGE (RK45 step below
+ * 1e-12 s), WISE_E_STALLED (a step too small to advance the time: t + dt == t, or a control law
+ * sampled faster than the time can resolve), WISE_E_LIMIT (the step budget spent, or a run
+ * that needs more steps than the budget at its RK4 step or its control law's rate: refused at
+ * the start),
+ * WISE_E_STOPPED (progress asked to stop). So every run ends. def->size may be that of 0.1.0
+ * (before max_steps): the fields after it then take their defaults. */
 WISE_API wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_def *def,
                               wise_run_result *result);
 

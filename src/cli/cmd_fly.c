@@ -128,7 +128,7 @@ int cmd_fly(int argc, char **argv)
                       {"force", 0, NULL}, {"help", 0, NULL}};
     const int n = (int)(sizeof o / sizeof o[0]);
     const char *pos[1], *s;
-    int npos, rc = 0, j;
+    int npos, rc = 0, j, csv_open = 0;
     double rate = 1, fdm_rate = 60, timeout = 0.5, t_end, t0, wall0, worst = 0, t;
     long k, overruns = 0, periods = 0, steps_per;
     wise_scenario *sc = NULL;
@@ -198,11 +198,13 @@ int cmd_fly(int argc, char **argv)
         }
     }
     if ((s = cli_get(o, n, "out")) != NULL && (st = wise_sink_csv(s, cli_get(o, n, "force") != NULL, &csv)) != WISE_OK) {
-        if (st == WISE_E_EXISTS) fprintf(stderr, "wise fly: %s (or %s.part) exists; not replacing it (add --force to replace it)\n", s, s);
+        csv = wise_sink_default();
+        if (st == WISE_E_EXISTS) fprintf(stderr, "wise fly: %s or %s.part exists; not replacing it (add --force to replace it)\n", s, s);
         else fprintf(stderr, "wise fly: %s: cannot be written (does its folder exist?)\n", s);
         rc = 2;
         goto done;
     }
+    csv_open = csv.write != NULL;
     signal(SIGINT, on_sigint);
     wise_state_get_controls(state, &base);
     wise_state_get_time(state, &t0);
@@ -276,7 +278,12 @@ int cmd_fly(int argc, char **argv)
                    nz(rec.bank_deg, 1));
     }
 done:
-    wise_sink_close(&csv);
+    if (wise_sink_finish(&csv) != WISE_OK) {
+        fprintf(stderr, "wise fly: %s: the time history could not be completed\n", cli_get(o, n, "out"));
+        rc = 1;
+    } else if (csv_open && rc == 0) {
+        printf("time history: %s\n", cli_get(o, n, "out"));
+    }
     wise_sink_close(&fdm);
     cli_udp_close(&in.udp);
     wise_control_law_release(&law);

@@ -25,6 +25,21 @@ static const char run_help[] =
     "                   left-front); open it in any X3D viewer (view3dscene, X_ITE)\n"
     "  --force          replace FILE.csv or FILE.x3d if it exists\n";
 
+/* Which of FILE and FILE.part is in the way, for the message. */
+static void exists_message(const char *path)
+{
+    char part[4096];
+    FILE *f = fopen(path, "r");
+    if (f) {
+        fclose(f);
+        fprintf(stderr, "wise run: %s exists; not replacing it (add --force to replace it)\n", path);
+        return;
+    }
+    snprintf(part, sizeof part, "%s.part", path);
+    fprintf(stderr, "wise run: %s exists, left by a run that was stopped or is still writing; not touching it "
+                    "(add --force to replace it)\n", part);
+}
+
 static void print_line(const wise_summary_line *l)
 {
     if (isnan(l->value)) printf("%s: not reached\n", l->label);
@@ -45,7 +60,7 @@ int cmd_run(int argc, char **argv)
     cli_option o[] = {{"out", 1, NULL}, {"x3d", 1, NULL}, {"force", 0, NULL}, {"help", 0, NULL}};
     const int n = (int)(sizeof o / sizeof o[0]);
     const char *pos[1], *out, *x3d;
-    int force;
+    int force, replay_failed = 0;
     wise_sink replay = wise_sink_default();
     int npos;
     size_t i;
@@ -64,6 +79,10 @@ int cmd_run(int argc, char **argv)
     out = cli_get(o, n, "out");
     x3d = cli_get(o, n, "x3d");
     force = cli_get(o, n, "force") != NULL;
+    if ((out && !*out) || (x3d && !*x3d)) {
+        fprintf(stderr, "wise run: %s needs a file name\n", out && !*out ? "--out" : "--x3d");
+        return 2;
+    }
     if (out && x3d && (strcmp(out, x3d) == 0 || same_file(out, x3d))) {
         fprintf(stderr, "wise run: --out and --x3d name the same file\n");
         return 2;
@@ -77,21 +96,26 @@ int cmd_run(int argc, char **argv)
     }
     if (!cli_load_scenario("run", pos[0], &sc)) return 2;
     if (x3d && (st = wise_sink_x3d(x3d, force, &replay)) != WISE_OK) {
-        if (st == WISE_E_EXISTS) fprintf(stderr, "wise run: %s (or %s.part) exists; not replacing it (add --force to)\n", x3d, x3d);
+        if (st == WISE_E_EXISTS) exists_message(x3d);
         else if (st == WISE_E_IO) fprintf(stderr, "wise run: %s: cannot be written (does its folder exist?)\n", x3d);
         else fprintf(stderr, "wise run: %s: %s\n", x3d, wise_status_str(st));
         wise_scenario_destroy(sc);
         return 2;
     }
     st = wise_scenario_run(sc, out, force, x3d ? &replay : NULL, &sum);
-    wise_sink_close(&replay);
+    if (wise_sink_finish(&replay) != WISE_OK) {
+        fprintf(stderr, "wise run: %s: the 3-D replay could not be written (a full disk, or a folder of that name?)\n", x3d);
+        x3d = NULL;
+        replay_failed = 1;
+    }
     if (st == WISE_E_EXISTS) {
-        fprintf(stderr, "wise run: %s (or %s.part) exists; not replacing it (add --force to)\n", out, out);
+        exists_message(out);
         wise_scenario_destroy(sc);
         return 2;
     }
     if (st == WISE_E_IO && out) {
-        fprintf(stderr, "wise run: %s: cannot be written (does its folder exist?)\n", out);
+        fprintf(stderr, "wise run: %s: the time history could not be written (does its folder exist? a full disk, "
+                        "or a folder of that name?)\n", out);
         wise_scenario_destroy(sc);
         return 2;
     }
@@ -110,5 +134,5 @@ int cmd_run(int argc, char **argv)
         return 1;
     }
     wise_scenario_destroy(sc);
-    return 0;
+    return replay_failed ? 2 : 0;
 }

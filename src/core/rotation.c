@@ -6,11 +6,19 @@
 
 double wisei_quat_normalize(wise_quat *q)
 {
-    double n = sqrt(q->q0 * q->q0 + q->q1 * q->q1 + q->q2 * q->q2 + q->q3 * q->q3);
-    if (n > 0.0) {
-        q->q0 /= n; q->q1 /= n; q->q2 /= n; q->q3 /= n;
+    double m = fmax(fmax(fabs(q->q0), fabs(q->q1)), fmax(fabs(q->q2), fabs(q->q3))), n;
+    if (!(m > 0.0) || !isfinite(m)) return 0.0;
+    /* Components whose squares would overflow (or vanish) are scaled by the largest first, so
+     * that any finite non-zero quaternion is an attitude; in between, the plain norm, so that
+     * trajectories stay bit for bit what they were. */
+    if (m > 1e150 || m < 1e-150) {
+        q->q0 /= m; q->q1 /= m; q->q2 /= m; q->q3 /= m;
+    } else {
+        m = 1.0;
     }
-    return n;
+    n = sqrt(q->q0 * q->q0 + q->q1 * q->q1 + q->q2 * q->q2 + q->q3 * q->q3);
+    q->q0 /= n; q->q1 /= n; q->q2 /= n; q->q3 /= n;
+    return n * m;
 }
 
 /* eq. 2-15 */

@@ -69,6 +69,7 @@ wise_status wisei_part_open(const char *path, int overwrite, wisei_part_file *pf
     size_t n = strlen(path);
     wise_status st;
     memset(pf, 0, sizeof *pf);
+    if (n == 0) return WISE_E_ARGUMENT;
     if (!overwrite && (probe = fopen(path, "r")) != NULL) {
         fclose(probe);
         return WISE_E_EXISTS;
@@ -81,6 +82,8 @@ wise_status wisei_part_open(const char *path, int overwrite, wisei_part_file *pf
     memcpy(pf->path, path, n + 1);
     memcpy(pf->tmp, path, n);
     memcpy(pf->tmp + n, ".part", 6);
+    /* A .part a killed run left behind is the user's to clear, or overwrite's. */
+    if (overwrite) remove(pf->tmp);
     /* C11's "x": fails if the file exists, so two writers never share a .part */
     if ((pf->f = fopen(pf->tmp, "wx")) != NULL) return WISE_OK;
     st = (probe = fopen(pf->tmp, "r")) != NULL ? WISE_E_EXISTS : WISE_E_IO;

@@ -32,8 +32,9 @@ typedef struct wisei_part_file {
 
 /* Every file writer's rules: refuses path if it exists (unless overwrite) and opens path.part
  * exclusively, so a file of the user's is never replaced before the writer succeeds and a
- * path.part already there is never clobbered. On failure *pf is left empty. Errors:
- * WISE_E_EXISTS (path or path.part), WISE_E_IO, WISE_E_NOMEM. */
+ * path.part already there is never clobbered unless overwrite (a killed run's leftover). On
+ * failure *pf is left empty. Errors: WISE_E_ARGUMENT (an empty path), WISE_E_EXISTS (path or
+ * path.part), WISE_E_IO, WISE_E_NOMEM. */
 wise_status wisei_part_open(const char *path, int overwrite, wisei_part_file *pf);
 
 /* Closes the file and, if ok and the close succeeds, renames it onto path, otherwise removes

@@ -21,6 +21,16 @@ wise_sink wise_sink_default(void)
     WISEI_RETURN_SIZED(wise_sink);
 }
 
+wise_status wise_sink_finish(wise_sink *sink)
+{
+    wise_status st = WISE_OK;
+    if (!sink) return WISE_OK;
+    /* A sink table from a 0.1.0 program has no finish member. */
+    if (sink->size >= offsetof(wise_sink, finish) + sizeof sink->finish && sink->finish) st = sink->finish(sink->ctx);
+    wise_sink_close(sink);
+    return st;
+}
+
 void wise_sink_close(wise_sink *sink)
 {
     if (!sink) return;
@@ -125,11 +135,20 @@ static wise_status csv_write(void *ctx, const wise_record *r)
     return WISE_OK;
 }
 
+static wise_status csv_finish(void *ctx)
+{
+    csv_sink *s = (csv_sink *)ctx;
+    if (!s->out.f) return s->failed ? WISE_E_IO : WISE_OK;
+    if (fflush(s->out.f) != 0 || ferror(s->out.f)) s->failed = 1;
+    if (!wisei_part_finish(&s->out, !s->failed)) s->failed = 1;
+    return s->failed ? WISE_E_IO : WISE_OK;
+}
+
 static void csv_close(void *ctx)
 {
     csv_sink *s = (csv_sink *)ctx;
     if (!s) return;
-    wisei_part_finish(&s->out, !s->failed);
+    if (s->out.f) csv_finish(s);
     free(s);
 }
 
@@ -148,5 +167,6 @@ wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out)
     out->ctx = s;
     out->write = csv_write;
     out->close = csv_close;
+    out->finish = csv_finish;
     return WISE_OK;
 }

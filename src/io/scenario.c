@@ -33,17 +33,19 @@ typedef struct reader {
 #define FAIL(...) wisei_fail(rd->err, WISE_E_PARSE, rd->source, rd->line, __VA_ARGS__)
 
 
-/* Splits on blanks; returns the number of words (at most max; -1 when there are more). */
+/* Splits on blanks in place; returns the number of words (at most max; -1 when there are more).
+ * No strtok: its hidden state would make parsing on several threads at once go wrong. */
 static int words(char *s, char **w, int max)
 {
     int n = 0;
-    char *p = strtok(s, " \t");
-    while (p) {
+    for (;;) {
+        while (*s == ' ' || *s == '\t') s++;
+        if (!*s) return n;
         if (n == max) return -1;
-        w[n++] = p;
-        p = strtok(NULL, " \t");
+        w[n++] = s;
+        while (*s && *s != ' ' && *s != '\t') s++;
+        if (*s) *s++ = '\0';
     }
-    return n;
 }
 
 static wise_status number(reader *rd, const char *key, const char *text, double lo, double hi, double *out)

@@ -149,12 +149,23 @@ static void write_scene(FILE *f, const x3d *s)
                "  </Scene>\n</X3D>\n");
 }
 
+/* Writes the scene; a sink that saw no record leaves no file and that is no failure. */
+static wise_status x3d_finish(void *ctx)
+{
+    x3d *s = (x3d *)ctx;
+    int ok;
+    if (!s->out.f) return WISE_OK;
+    if (s->n >= 1) write_scene(s->out.f, s);
+    ok = s->n >= 1 && fflush(s->out.f) == 0 && !ferror(s->out.f);
+    if (!wisei_part_finish(&s->out, ok) && s->n >= 1) return WISE_E_IO;
+    return WISE_OK;
+}
+
 static void x3d_close(void *ctx)
 {
     x3d *s = (x3d *)ctx;
     if (!s) return;
-    if (s->n >= 1) write_scene(s->out.f, s);
-    wisei_part_finish(&s->out, s->n >= 1 && !ferror(s->out.f));
+    x3d_finish(s);
     free(s->k);
     free(s);
 }
@@ -173,5 +184,6 @@ wise_status wise_sink_x3d(const char *path, int overwrite, wise_sink *out)
     out->ctx = s;
     out->write = x3d_write;
     out->close = x3d_close;
+    out->finish = x3d_finish;
     return WISE_OK;
 }

@@ -141,12 +141,13 @@ wise_status wise_hull_create_stepped(const wise_stepped_hull_def *d, wise_hull *
 {
     mesh m;
     int s0, s1, s2, a0, a1;
-    double hb = 0.5 * d->beam, x1, z1, x2, z2, za, xa, zae;
+    double hb, x1, z1, x2, z2, za, xa, zae;
     wise_status st;
     wise_hull *h = NULL;
     if (!out) return WISE_E_NULL;
     *out = NULL;
     if (!d) return WISE_E_NULL;
+    hb = 0.5 * d->beam;
     if (!wisei_size_ok(d->size, sizeof *d, sizeof *d)) return WISE_E_SIZE;
     if ((st = check_def(d)) != WISE_OK) return st;
     memset(&m, 0, sizeof m);

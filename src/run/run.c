@@ -21,6 +21,7 @@ wise_run_def wise_run_def_default(void)
     d.rtol = 1e-8;
     d.atol = 1e-9;
     d.max_step = 0.05;
+    d.max_steps = WISE_RUN_MAX_STEPS;
     return d;
 }
 
@@ -48,7 +49,7 @@ static double hold_end(const run *r, double t, double next_sample)
 static wise_status check_def(const wise_craft *c, const wise_state *s, const wise_run_def *d)
 {
     size_t i;
-    if (!wisei_size_ok(d->size, sizeof *d, sizeof *d)) return WISE_E_SIZE;
+    if (!(d->max_steps > 0)) return WISE_E_RANGE;
     if (!isfinite(d->t_end) || !isfinite(d->dt) || !isfinite(d->rtol) || !isfinite(d->atol) ||
         !isfinite(d->max_step) || !isfinite(d->output_rate))
         return WISE_E_NONFINITE;
@@ -67,7 +68,7 @@ static wise_status check_def(const wise_craft *c, const wise_state *s, const wis
     if (d->law && (!wisei_size_ok(d->law->size, sizeof *d->law, sizeof *d->law) || !d->law->update ||
                    !(d->law->rate > 0.0) || !isfinite(d->law->rate)))
         return WISE_E_RANGE;
-    if (d->sink && (!wisei_size_ok(d->sink->size, sizeof *d->sink, sizeof *d->sink) || !d->sink->write))
+    if (d->sink && (!wisei_size_ok(d->sink->size, offsetof(wise_sink, finish), sizeof *d->sink) || !d->sink->write))
         return WISE_E_RANGE;
     if (d->schedule && wise_schedule_check(d->schedule, c, NULL, NULL) != WISE_OK) return WISE_E_RANGE;
     return WISE_OK;
@@ -207,17 +208,32 @@ static wise_status after_step(run *r, const wisei_dense *d, double *t1, double *
     return WISE_OK;
 }
 
-wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_def *def, wise_run_result *result)
+/* The caller's definition, whatever release of the header it was built with: the fields it
+ * knows, the defaults for the rest (0.1.0 ended with output_rate). */
+static wise_status take_def(const wise_run_def *in, wise_run_def *d)
+{
+    const size_t first = offsetof(wise_run_def, max_steps);
+    if (!wisei_size_ok(in->size, first, sizeof *in)) return WISE_E_SIZE;
+    *d = wise_run_def_default();
+    memcpy(d, in, in->size);
+    d->size = sizeof *d;
+    return WISE_OK;
+}
+
+wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_def *user, wise_run_result *result)
 {
     run r;
+    wise_run_def dd;
+    const wise_run_def *def = &dd;
     double t, y[NY], k1[NY], ynew[NY], knew[NY], h, next_sample, t0;
     int stop = 0;
     size_t i;
     long sample_index = 0;
     wisei_dense dense;
     wise_status st;
-    if (!craft || !state || !def || !result) return WISE_E_NULL;
+    if (!craft || !state || !user || !result) return WISE_E_NULL;
     if (!wisei_size_ok(result->size, sizeof *result, sizeof *result)) return WISE_E_SIZE;
+    if ((st = take_def(user, &dd)) != WISE_OK) return st;
     if ((st = check_def(craft, state, def)) != WISE_OK) return st;
     memset(&r, 0, sizeof r);
     r.craft = craft;
@@ -241,11 +257,23 @@ wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_
     if ((st = wisei_eval(craft, t, y, &r.u, k1, NULL)) != WISE_OK) goto done;
     result->evaluations++;
     h = def->integrator == WISE_INTEGRATOR_RK4 ? def->dt : fmin(def->dt, def->max_step);
+    if (def->integrator == WISE_INTEGRATOR_RK45 && h < 1e-12) { st = WISE_E_NOCONVERGE; goto done; }
+    /* A run that would need more steps than its budget, at its step or its control rate, is
+     * refused before it starts rather than stopped after minutes. */
+    if ((def->integrator == WISE_INTEGRATOR_RK4 && (def->t_end - t) / def->dt > (double)def->max_steps) ||
+        (def->law && (def->t_end - t) * def->law->rate > (double)def->max_steps)) {
+        st = WISE_E_LIMIT;
+        goto done;
+    }
     while (t < def->t_end && !stop) {
         double limit = fmin(def->t_end, fmin(next_sample, wisei_schedule_next_break(def->schedule, t)));
-        double step = fmin(h, limit - t), err = 0.0;
+        double step = fmin(h, limit - t), err = 0.0, t_before = t;
         int landed = step >= limit - t - 1e-12;
         if (landed) step = limit - t;
+        /* Every run ends: a step that cannot move the time (t + dt == t, a control sample closer
+         * than the time's resolution) stops it, and so does the step budget. */
+        if (!(t + step > t)) { st = WISE_E_STALLED; goto done; }
+        if (result->steps + result->rejected >= def->max_steps) { st = WISE_E_LIMIT; goto done; }
         if (def->integrator == WISE_INTEGRATOR_RK4) {
             st = wisei_rk4_step(craft, t, y, k1, &r.u, step, ynew, knew, &dense);
             result->evaluations += 4;
@@ -271,6 +299,8 @@ wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_
         memcpy(y, ynew, sizeof y);
         memcpy(k1, knew, sizeof k1);
         result->steps++;
+        if (!(t > t_before)) { st = WISE_E_STALLED; goto done; }
+        if (def->progress && def->progress(def->progress_ctx, t) != WISE_OK) { st = WISE_E_STOPPED; goto done; }
         if (stop || t >= def->t_end) {
             /* done: no sample at the very end */
         } else if (t >= next_sample - 1e-12) {

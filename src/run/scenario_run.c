@@ -332,6 +332,8 @@ wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int over
     size_t n;
     int i, pilot = 0;
     if (!sc || !summary) return WISE_E_NULL;
+    if (sink && (!wisei_size_ok(sink->size, offsetof(wise_sink, finish), sizeof *sink) || !sink->write))
+        return WISE_E_RANGE;
     n = summary->size;
     if (!wisei_size_ok(n, sizeof *summary, sizeof *summary)) return WISE_E_SIZE;
     *summary = wise_summary_default();
@@ -368,7 +370,8 @@ wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int over
     summarise(sc, &k, &res, summary);
     st = WISE_OK;
 done:
-    wise_sink_close(&file);
+    /* The time history is the run's output: a file that could not be completed is an error. */
+    if (wise_sink_finish(&file) != WISE_OK && st == WISE_OK) st = WISE_E_IO;
     wise_control_law_release(&law);
     wise_schedule_destroy(sched);
     wise_state_destroy(state);

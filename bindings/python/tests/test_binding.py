@@ -46,6 +46,7 @@ class TestLayout(unittest.TestCase):
         self.assertEqual(L.lib.wise_trim_result_default().size, ctypes.sizeof(L.TrimResult))
         self.assertEqual(L.lib.wise_pilot_def_default().size, ctypes.sizeof(L.PilotDef))
         self.assertEqual(L.lib.wise_run_def_default().size, ctypes.sizeof(L.RunDef))
+        self.assertEqual(L.lib.wise_sink_default().size, ctypes.sizeof(L.Sink))
         self.assertEqual(L.lib.wise_run_result_default().size, ctypes.sizeof(L.RunResult))
 
     def test_version(self):

@@ -195,15 +195,20 @@ class Record(ctypes.Structure):
 WRITE_FN = ctypes.CFUNCTYPE(c_int, c_void_p, POINTER(Record))
 
 
+FINISH_FN = ctypes.CFUNCTYPE(c_int, c_void_p)
+
+
 class Sink(ctypes.Structure):
-    _fields_ = [("size", c_size_t), ("ctx", c_void_p), ("write", WRITE_FN), ("close", RELEASE_FN)]
+    _fields_ = [("size", c_size_t), ("ctx", c_void_p), ("write", WRITE_FN), ("close", RELEASE_FN),
+                ("finish", FINISH_FN)]
 
 
 class RunDef(ctypes.Structure):
     _fields_ = [("size", c_size_t), ("t_end", c_double), ("integrator", c_int), ("dt", c_double),
                 ("rtol", c_double), ("atol", c_double), ("max_step", c_double), ("schedule", c_void_p),
                 ("law", POINTER(ControlLaw)), ("events", POINTER(Event)), ("nevents", c_size_t),
-                ("sink", POINTER(Sink)), ("output_rate", c_double)]
+                ("sink", POINTER(Sink)), ("output_rate", c_double), ("max_steps", ctypes.c_long),
+                ("progress", ctypes.CFUNCTYPE(c_int, c_void_p, c_double)), ("progress_ctx", c_void_p)]
 
 
 MAX_EVENT_HITS = 32
@@ -309,6 +314,8 @@ _proto("wise_scenario_name", c_char_p, c_void_p)
 _proto("wise_scenario_title", c_char_p, c_void_p)
 _proto("wise_sink_x3d", c_int, c_char_p, c_int, P(Sink))
 _proto("wise_sink_close", None, P(Sink))
+_proto("wise_sink_finish", c_int, P(Sink))
+_proto("wise_sink_default", Sink)
 _proto("wise_scenario_run", c_int, c_void_p, c_char_p, c_int, P(Sink), P(Summary))
 _proto("wise_isa", c_int, c_double, P(Air))
 

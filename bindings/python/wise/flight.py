@@ -187,11 +187,11 @@ def run(craft, state, t_end, schedule=None, pilot=None, events=(), integrator="r
     d.output_rate = output_rate
     r = L.lib.wise_run_result_default()
     st = L.lib.wise_run(craft._h, state._h, ctypes.byref(d), ctypes.byref(r))
-    if replay is not None:
-        L.lib.wise_sink_close(ctypes.byref(replay))
+    replay_st = L.lib.wise_sink_finish(ctypes.byref(replay)) if replay is not None else 0
     del cb
     if st != 0:
         _raise_with_model_error(craft, st, "run")
+    check(replay_st, "3-D replay " + str(x3d))
     hits = [{"name": events[h.index][0], "time": h.time, "x": h.y[0]} for h in r.hits[:min(r.nhits, 32)]]
     return hist, {"t_end": r.t_end, "stopped": bool(r.stopped), "events": hits, "steps": r.steps,
                   "rejected": r.rejected, "records": r.records}
@@ -247,10 +247,10 @@ class Scenario:
         s = L.sized(L.Summary)
         st = L.lib.wise_scenario_run(self._h, csv.encode() if csv else None, 1 if overwrite else 0,
                                      ctypes.byref(sink), ctypes.byref(s))
-        if replay is not None:
-            L.lib.wise_sink_close(ctypes.byref(replay))
+        replay_st = L.lib.wise_sink_finish(ctypes.byref(replay)) if replay is not None else 0
         del cb
         check(st, "scenario " + self.name)
+        check(replay_st, "3-D replay " + str(x3d))
         summary = {s.line[i].label.decode(): (s.line[i].value, s.line[i].unit.decode()) for i in range(s.count)}
         if s.run_status != 0:
             summary["run status"] = (float(s.run_status), L.lib.wise_status_name(s.run_status).decode())

@@ -1,0 +1,264 @@
+/* What a hostile user or a careless host program found, each written from the behaviour: calls
+ * that crashed, runs that never ended, answers that were wrong with OK, output that was lost. */
+#include <pthread.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include "testutil.h"
+
+static void test_null_definitions(void **unused)
+{
+    wise_hull *h = (wise_hull *)&h;
+    wise_scenario *sc;
+    wise_summary sum = wise_summary_default();
+    wise_sink bad = wise_sink_default();
+    (void)unused;
+    assert_status(wise_hull_create_stepped(NULL, &h), WISE_E_NULL);
+    assert_null(h);
+    assert_ok(wise_scenario_builtin("cruise", &sc));
+    /* A sink without a write callback, or of no size, is refused as wise_run refuses it. */
+    assert_status(wise_scenario_run(sc, NULL, 0, &bad, &sum), WISE_E_RANGE);
+    bad.write = (wise_status (*)(void *, const wise_record *))1;
+    bad.size = 0;
+    assert_status(wise_scenario_run(sc, NULL, 0, &bad, &sum), WISE_E_RANGE);
+    wise_scenario_destroy(sc);
+}
+
+static wise_craft *cruise(wise_state **s)
+{
+    wise_craft *c;
+    wise_trim_request q = wise_trim_request_default();
+    wise_trim_result r = wise_trim_result_default();
+    wise_wise8_options o = wise_wise8_options_default();
+    o.sea_level_air = 1;
+    assert_ok(wise_wise8_create(&o, &c));
+    assert_ok(wise_state_create(c, s));
+    assert_ok(wise_trim(c, &q, &r, *s));
+    return c;
+}
+
+static wise_status fast_law(void *ctx, const wise_condition *c, double dt, const wise_controls *in, wise_controls *out)
+{
+    (void)ctx; (void)c; (void)dt;
+    *out = *in;
+    return WISE_OK;
+}
+
+static wise_status stop_after_half(void *ctx, double t)
+{
+    ++*(int *)ctx;
+    return t >= 0.5 ? WISE_E_STOPPED : WISE_OK;
+}
+
+static void test_runs_always_end(void **unused)
+{
+    wise_state *s;
+    wise_craft *c = cruise(&s);
+    wise_run_def d = wise_run_def_default();
+    wise_run_result r = wise_run_result_default();
+    wise_control_law law = wise_control_law_default();
+    int calls = 0;
+    double t;
+    (void)unused;
+    /* A time so large that a millisecond is below its resolution. */
+    assert_ok(wise_state_set_time(s, 1e17));
+    d.t_end = 1e17 + 1000; /* 1e6 steps would do, but 1 ms is below the resolution of 1e17 s */
+    assert_status(wise_run(c, s, &d, &r), WISE_E_STALLED);
+    assert_ok(wise_state_set_time(s, 0));
+    d.t_end = 1;
+    d.dt = 1e-300; /* 1e300 steps: more than the budget, refused at once */
+    assert_status(wise_run(c, s, &d, &r), WISE_E_LIMIT);
+    assert_int_equal(r.steps, 0);
+    d = wise_run_def_default();
+    d.t_end = 1;
+    d.integrator = WISE_INTEGRATOR_RK45;
+    d.max_step = 1e-300;
+    assert_status(wise_run(c, s, &d, &r), WISE_E_NOCONVERGE); /* as the header promises below 1e-12 s */
+    d = wise_run_def_default();
+    d.t_end = 1;
+    law.update = fast_law;
+    law.rate = 1e308;
+    d.law = &law;
+    assert_status(wise_run(c, s, &d, &r), WISE_E_LIMIT);
+    d.max_steps = 2000000000L; /* a budget that would allow it: then the time cannot advance */
+    law.rate = 1e17;
+    assert_ok(wise_state_set_time(s, 1e3));
+    d.t_end = 1e3 + 1e-8;
+    assert_status(wise_run(c, s, &d, &r), WISE_E_STALLED);
+    assert_ok(wise_state_set_time(s, 0));
+    /* The step budget, and a host that stops the run. */
+    d = wise_run_def_default();
+    d.t_end = 1;
+    d.max_steps = 10;
+    assert_status(wise_run(c, s, &d, &r), WISE_E_LIMIT); /* RK4: 1000 steps needed, refused at once */
+    assert_int_equal(r.steps, 0);
+    d.integrator = WISE_INTEGRATOR_RK45; /* adaptive: stopped when the budget is spent */
+    assert_status(wise_run(c, s, &d, &r), WISE_E_LIMIT);
+    assert_int_equal(r.steps + r.rejected, 10);
+    d.max_steps = 0;
+    assert_status(wise_run(c, s, &d, &r), WISE_E_RANGE);
+    assert_ok(wise_state_set_time(s, 0));
+    d = wise_run_def_default();
+    d.t_end = 2;
+    d.progress = stop_after_half;
+    d.progress_ctx = &calls;
+    assert_status(wise_run(c, s, &d, &r), WISE_E_STOPPED);
+    assert_ok(wise_state_get_time(s, &t));
+    assert_close(t, 0.5, 1e-9);
+    assert_int_equal(calls, 500);
+    wise_state_destroy(s);
+    wise_craft_destroy(c);
+}
+
+/* A program built against 0.1.0's run.h passes the smaller wise_run_def and wise_sink: taken,
+ * with the new fields at their defaults. */
+static wise_status count_write(void *ctx, const wise_record *rec)
+{
+    (void)rec;
+    ++*(int *)ctx;
+    return WISE_OK;
+}
+
+static void test_older_sizes(void **unused)
+{
+    wise_state *s;
+    wise_craft *c = cruise(&s);
+    wise_run_def d = wise_run_def_default();
+    wise_run_result r = wise_run_result_default();
+    wise_sink k = wise_sink_default();
+    int n = 0;
+    (void)unused;
+    d.t_end = 0.1;
+    d.size = offsetof(wise_run_def, max_steps);
+    d.max_steps = -5; /* beyond the caller's size: not read */
+    k.size = offsetof(wise_sink, finish);
+    k.write = count_write;
+    k.ctx = &n;
+    d.sink = &k;
+    d.output_rate = 100;
+    assert_ok(wise_run(c, s, &d, &r));
+    assert_int_equal(n, 11);
+    assert_ok(wise_sink_finish(&k));
+    d.size = offsetof(wise_run_def, max_steps) - 8;
+    assert_status(wise_run(c, s, &d, &r), WISE_E_SIZE);
+    wise_state_destroy(s);
+    wise_craft_destroy(c);
+}
+
+static char *turn_text;
+static size_t turn_len;
+
+static void *parse_many(void *arg)
+{
+    int i, *refused = arg;
+    for (i = 0; i < 5000; i++) {
+        wise_scenario *sc = NULL;
+        if (wise_scenario_parse(turn_text, turn_len, "turn.scn", &sc, NULL) != WISE_OK) ++*refused;
+        wise_scenario_destroy(sc);
+    }
+    return NULL;
+}
+
+/* The reader keeps no hidden state: 20,000 parses on four threads, none refused. */
+static void test_parse_on_threads(void **unused)
+{
+    FILE *f = fopen("data/scenarios/turn.scn", "rb");
+    pthread_t th[4];
+    int refused[4] = {0, 0, 0, 0}, i;
+    (void)unused;
+    assert_non_null(f);
+    turn_text = malloc(65536);
+    turn_len = fread(turn_text, 1, 65536, f);
+    fclose(f);
+    for (i = 0; i < 4; i++) assert_int_equal(pthread_create(&th[i], NULL, parse_many, &refused[i]), 0);
+    for (i = 0; i < 4; i++) pthread_join(th[i], NULL);
+    for (i = 0; i < 4; i++) assert_int_equal(refused[i], 0);
+    free(turn_text);
+}
+
+/* A quaternion whose squares overflow is still an attitude, and gravity still weighs m g. */
+static void test_huge_quaternion(void **unused)
+{
+    wise_craft *c;
+    wise_state *s;
+    wise_quat q;
+    wise_forces f = wise_forces_default();
+    (void)unused;
+    assert_ok(wise_wise8_create(NULL, &c));
+    assert_ok(wise_state_create(c, &s));
+    assert_ok(wise_state_set_quat(s, (wise_quat){1e200, 0, 0, 1e200}));
+    assert_ok(wise_state_get_quat(s, &q));
+    assert_close(q.q0, sqrt(0.5), 1e-15);
+    assert_close(q.q3, sqrt(0.5), 1e-15);
+    assert_ok(wise_state_set_quat(s, (wise_quat){1e-200, 1e-200, 0, 0}));
+    assert_ok(wise_state_get_quat(s, &q));
+    assert_close(q.q1, sqrt(0.5), 1e-15);
+    {
+        double v[WISE_STATE_DIM];
+        assert_ok(wise_state_get_vector(s, v));
+        v[9] = 3e200; v[10] = 0; v[11] = 0; v[12] = 0; /* stored as given */
+        assert_ok(wise_state_set_vector(s, v));
+    }
+    assert_ok(wise_craft_forces(c, s, &f));
+    assert_close(v3_len(f.slot[WISE_SLOT_GRAVITY].force), 3200 * 9.80665, 1e-6);
+    wise_state_destroy(s);
+    wise_craft_destroy(c);
+}
+
+/* Output: an empty name, a folder in the way, a .part left by a killed run. */
+static void test_output_never_lost(void **unused)
+{
+    char dir[] = "/tmp/wise-out.XXXXXX", path[256], part[256];
+    wise_sink k = wise_sink_default();
+    wise_record rec = {0};
+    FILE *f;
+    (void)unused;
+    assert_non_null(mkdtemp(dir));
+    rec.size = sizeof rec;
+    rec.mass = 1;
+    assert_status(wise_sink_csv("", 1, &k), WISE_E_ARGUMENT);
+    assert_status(wise_sink_x3d("", 1, &k), WISE_E_ARGUMENT);
+    /* A folder where the file should go: the run says the file was not written. */
+    snprintf(path, sizeof path, "%s/folder", dir);
+    assert_int_equal(mkdir(path, 0700), 0);
+    assert_ok(wise_sink_csv(path, 1, &k));
+    assert_ok(k.write(k.ctx, &rec));
+    assert_status(wise_sink_finish(&k), WISE_E_IO);
+    assert_ok(wise_sink_x3d(path, 1, &k));
+    assert_ok(k.write(k.ctx, &rec));
+    assert_status(wise_sink_finish(&k), WISE_E_IO);
+    {
+        struct stat st;
+        assert_int_equal(stat(path, &st), 0);
+        assert_true(S_ISDIR(st.st_mode));
+    }
+    /* A killed run's FILE.part: refused without overwrite (and kept), replaced with it. */
+    snprintf(path, sizeof path, "%s/h.csv", dir);
+    snprintf(part, sizeof part, "%s/h.csv.part", dir);
+    f = fopen(part, "w");
+    fputs("half\n", f);
+    fclose(f);
+    assert_status(wise_sink_csv(path, 0, &k), WISE_E_EXISTS);
+    assert_ok(wise_sink_csv(path, 1, &k));
+    assert_ok(k.write(k.ctx, &rec));
+    assert_ok(wise_sink_finish(&k));
+    assert_int_equal(access(part, F_OK), -1);
+    assert_int_equal(access(path, F_OK), 0);
+    assert_ok(wise_sink_finish(NULL));
+    remove(path);
+    snprintf(path, sizeof path, "%s/folder", dir);
+    rmdir(path);
+    rmdir(dir);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_null_definitions),
+        cmocka_unit_test(test_runs_always_end),
+        cmocka_unit_test(test_older_sizes),
+        cmocka_unit_test(test_parse_on_threads),
+        cmocka_unit_test(test_huge_quaternion),
+        cmocka_unit_test(test_output_never_lost),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
