@@ -250,6 +250,106 @@ static void test_output_never_lost(void **unused)
     rmdir(dir);
 }
 
+
+/* NaN, infinity and magnitudes past what the formulas hold: a clear status, never OK with a
+ * non-finite answer, and nothing written. */
+static wise_status bad_air(void *ctx, double altitude, wise_air *out)
+{
+    (void)ctx; (void)altitude;
+    *out = (wise_air){288.15, 101325, NAN, 340};
+    return WISE_OK;
+}
+
+static void test_no_wrong_answers(void **unused)
+{
+    wise_pilot_def pd = wise_pilot_def_default();
+    wise_control_law law = wise_control_law_default();
+    wise_schedule *sched;
+    wise_controls base = {0, 0, 0, 0.5}, u = {7, 7, 7, 7};
+    wise_condition c = wise_condition_default();
+    wise_table *t;
+    double x[2] = {0, 1}, v[2] = {0, 10}, out = 42, cf = 42;
+    wise_craft *craft;
+    wise_state *s;
+    wise_atmosphere atm = wise_atmosphere_default();
+    wise_derivative dv;
+    wise_hull *hull;
+    wise_immersion im = wise_immersion_default();
+    wise_mat3 I = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    static double a[144], b[48];
+    (void)unused;
+    pd.bank.enabled = 1;
+    pd.bank.target = NAN;
+    assert_status(wise_pilot_create(&pd, NULL, &law), WISE_E_NONFINITE);
+    pd.bank.target = INFINITY;
+    assert_status(wise_pilot_create(&pd, NULL, &law), WISE_E_NONFINITE);
+    pd.bank.target = 0.1;
+    pd.bank.t_end = INFINITY; /* open-ended: fine */
+    assert_ok(wise_pilot_create(&pd, NULL, &law));
+    wise_control_law_release(&law);
+    pd.bank.t_start = 5;
+    pd.bank.t_end = 1;
+    assert_status(wise_pilot_create(&pd, NULL, &law), WISE_E_RANGE);
+
+    assert_ok(wise_schedule_create(&sched));
+    base.rudder = NAN;
+    assert_status(wise_schedule_eval(sched, 1, &base, &u), WISE_E_NONFINITE);
+    assert_close(u.power, 7, 0);
+    wise_schedule_destroy(sched);
+
+    c.size = sizeof c - 8; /* a smaller struct than the setter writes */
+    assert_status(wise_condition_set_air(&c, 40, 0, 0), WISE_E_SIZE);
+    assert_status(wise_condition_set_attitude(&c, (wise_euler){0, 0, 0}), WISE_E_SIZE);
+
+    assert_ok(wise_table_create_1d(x, 2, v, WISE_EDGE_EXTRAPOLATE, &t));
+    assert_status(wise_table_eval(t, 1e308, 0, &out), WISE_E_RANGE);
+    assert_close(out, 42, 0);
+    assert_ok(wise_table_eval(t, 0.5, 0, &out));
+    wise_table_destroy(t);
+
+    assert_status(wise_schoenherr_cf(5e-324, &cf), WISE_E_RANGE); /* Cf would be infinite */
+    assert_ok(wise_schoenherr_cf(1e308, &cf));                   /* tiny, but a number */
+    assert_true(cf > 0 && isfinite(cf));
+    cf = 42;
+    assert_status(wise_savitsky_cl0(1.5, 1e300, 1e-300, &cf), WISE_E_RANGE);
+    assert_close(cf, 42, 0);
+
+    /* A user's atmosphere that gives NaN density. */
+    assert_ok(wise_wise8_create(NULL, &craft));
+    assert_ok(wise_state_create(craft, &s));
+    atm.eval = bad_air;
+    assert_ok(wise_craft_set_atmosphere(craft, &atm));
+    assert_status(wise_derivatives(craft, s, &dv), WISE_E_MODEL);
+    assert_ok(wise_craft_set_atmosphere(craft, NULL));
+    /* Body rates of 1e200 rad/s: their gyroscopic terms overflow. No derivative, no linear
+     * model, no modes. */
+    assert_ok(wise_state_set_rates_body(s, (wise_vec3){1e200, 1e200, 1e200}));
+    assert_ok(wise_state_set_pos_ned(s, (wise_vec3){0, 0, -100}));
+    a[0] = 42;
+    assert_true(wise_derivatives(craft, s, &dv) != WISE_OK);
+    assert_true(wise_linearize(craft, s, a, b) != WISE_OK);
+    assert_close(a[0], 42, 0);
+    {
+        wise_mode modes[WISE_MAX_MODES];
+        size_t n = 99;
+        assert_true(wise_modes(craft, s, modes, &n) != WISE_OK);
+        assert_int_equal(n, 0);
+    }
+    wise_state_destroy(s);
+    wise_craft_destroy(craft);
+
+    /* Immersion at absurd depths. */
+    assert_ok(wise_wise8_hull(&hull));
+    assert_status(wise_hull_immersion(hull, (wise_vec3){0, 0, 1e300}, &I, &im), WISE_E_RANGE);
+    assert_ok(wise_hull_immersion(hull, (wise_vec3){0, 0, 1e4}, &I, &im)); /* 10 km down: whole */
+    {
+        double vol;
+        assert_ok(wise_hull_volume(hull, &vol, NULL));
+        assert_close(im.volume, vol, 1e-9 * vol);
+    }
+    wise_hull_destroy(hull);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -259,6 +359,7 @@ int main(void)
         cmocka_unit_test(test_parse_on_threads),
         cmocka_unit_test(test_huge_quaternion),
         cmocka_unit_test(test_output_never_lost),
+        cmocka_unit_test(test_no_wrong_answers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

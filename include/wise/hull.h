@@ -80,8 +80,13 @@ WISE_API wise_status wise_hull_mesh_size(const wise_hull *hull, size_t *nvert, s
 WISE_API wise_status wise_hull_get_mesh(const wise_hull *hull, double *vertices, size_t nvert, int *triangles,
                                         int *surfaces, size_t ntri);
 
+/* The deepest (or highest) CG that wise_hull_immersion() takes, m: beyond it the moments about
+ * the water surface would lose every digit. */
+#define WISE_HULL_MAX_DEPTH 1e5
+
 /* The immersion of the hull with the CG at pos_ned (m, z down, water at z = 0) and attitude
- * dcm (C_bh). out->size must be set. Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE. */
+ * dcm (C_bh). out->size must be set. Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE,
+ * WISE_E_RANGE (|pos_ned.z| above WISE_HULL_MAX_DEPTH, or a result that overflows). */
 WISE_API wise_status wise_hull_immersion(const wise_hull *hull, wise_vec3 pos_ned, const wise_mat3 *dcm,
                                          wise_immersion *out);
 

@@ -31,12 +31,14 @@ extern "C" {
 
 /* The Schoenherr (ATTC 1947) friction line, 0.242 / sqrt(Cf) = log10(Re Cf) (thesis eq. B-12),
  * solved by Newton iterations on 1/sqrt(Cf), which converge from below for every Re > 0.
- * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (Re <= 0). */
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (Re <= 0, or so extreme that Cf is not a
+ * finite positive number). */
 WISE_API wise_status wise_schoenherr_cf(double reynolds, double *cf);
 
 /* Savitsky's flat-plate lift coefficient CL0 = tau^1.1 (0.0120 lambda^0.5 + 0.0055 lambda^2.5 /
  * Cv^2), tau in degrees inside the formula (thesis eq. B-3, published form); trim in rad.
- * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (trim < 0, lambda < 0, Cv <= 0). */
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (trim < 0, lambda < 0, Cv <= 0, or a
+ * result that overflows). */
 WISE_API wise_status wise_savitsky_cl0(double trim, double lambda, double cv, double *cl0);
 
 /* The deadrise correction CLbeta = CL0 - 0.0065 beta CL0^0.6, beta in degrees inside (eq. B-2);
@@ -47,7 +49,8 @@ WISE_API wise_status wise_savitsky_clbeta(double cl0, double deadrise, double *c
 WISE_API wise_status wise_savitsky_cl0_from_clbeta(double clbeta, double deadrise, double *cl0);
 
 /* The inverse of eq. B-3: the wetted length ratio lambda for a CL0 at a trim (rad) and Cv.
- * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (trim <= 0, CL0 < 0, Cv <= 0). */
+ * Errors: WISE_E_NULL, WISE_E_NONFINITE, WISE_E_RANGE (trim <= 0, CL0 < 0, Cv <= 0, or no
+ * finite lambda gives that CL0). */
 WISE_API wise_status wise_savitsky_lambda(double cl0, double trim, double cv, double *lambda);
 
 /* Centre of pressure forward of the trailing edge, in beams: lp / b = lambda (0.75 - 1 /

@@ -31,7 +31,8 @@ enum {
 
 /* The linear model about a state: a and b row-major, a[i*12 + j] = d(x_i')/d(x_j),
  * b[i*4 + k] = d(x_i')/d(u_k). Errors: WISE_E_NULL, the derivative's errors, WISE_E_RANGE
- * (pitch within 1e-6 rad of +-90 deg, where the Euler rates are singular). */
+ * (pitch within 1e-6 rad of +-90 deg, where the Euler rates are singular, or a state so large
+ * that the differences overflow). a and b are written only on success. */
 WISE_API wise_status wise_linearize(const wise_craft *craft, const wise_state *state,
                                     double a[WISE_LINEAR_NX * WISE_LINEAR_NX],
                                     double b[WISE_LINEAR_NX * WISE_LINEAR_NU]);

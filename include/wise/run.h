@@ -57,7 +57,7 @@ WISE_API wise_status wise_schedule_set(wise_schedule *schedule, int channel, con
                                        const double *values, size_t n, int interp);
 
 /* The controls at time t: scheduled channels from the schedule, the others from base. Errors:
- * WISE_E_NULL, WISE_E_NONFINITE. */
+ * WISE_E_NULL, WISE_E_NONFINITE (t or a base control). */
 WISE_API wise_status wise_schedule_eval(const wise_schedule *schedule, double t, const wise_controls *base,
                                         wise_controls *out);
 
@@ -135,8 +135,9 @@ WISE_API wise_pilot_def wise_pilot_def_default(void);
 
 /* Builds the pilot as a control law (release it with wise_control_law_release). Outputs stay
  * within the craft limits given (NULL: +-30 deg) and power within 0..1; integrators stop while
- * their output is at a limit (anti-windup). Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE,
- * WISE_E_RANGE (rate <= 0, negative gains or limits), WISE_E_NOMEM. */
+ * their output is at a limit (anti-windup). Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE
+ * (a gain, or an enabled hold's target or times), WISE_E_RANGE (rate <= 0, negative gains or
+ * limits, a hold that ends before it starts), WISE_E_NOMEM. */
 WISE_API wise_status wise_pilot_create(const wise_pilot_def *def, const wise_control_limits *limits,
                                        wise_control_law *out);
 

@@ -41,7 +41,8 @@ WISE_API wise_forces wise_forces_default(void);
 
 /* The flight condition of a state on a craft (what the models receive). out->size must be set
  * (wise_condition_default()). Errors: WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE (state),
- * WISE_E_RANGE (attitude quaternion zero), the atmosphere's status. */
+ * WISE_E_RANGE (attitude quaternion zero), the atmosphere's status, WISE_E_MODEL (an
+ * atmosphere that gives air that is not finite or not positive). */
 WISE_API wise_status wise_craft_condition(const wise_craft *craft, const wise_state *state,
                                           wise_condition *out);
 
@@ -56,7 +57,8 @@ WISE_API wise_status wise_craft_slot_wrench(const wise_craft *craft, const wise_
                                             wise_slot slot, wise_wrench *out);
 
 /* The full state derivative. Errors: as wise_craft_forces, WISE_E_MASS, WISE_E_INERTIA (the
- * tensor at the state's time is not positive definite). */
+ * tensor at the state's time is not positive definite), WISE_E_RANGE (a state so large that its
+ * rates overflow); *out is written only on success. */
 WISE_API wise_status wise_derivatives(const wise_craft *craft, const wise_state *state,
                                       wise_derivative *out);
 

@@ -53,7 +53,8 @@ WISE_API wise_status wise_table_create_2d(const double *x, size_t nx, const doub
 /* Destroys a table. NULL is a no-op. */
 WISE_API void wise_table_destroy(wise_table *table);
 
-/* Interpolates at (x, y); y is ignored by a 1-D table. Errors: WISE_E_NULL, WISE_E_NONFINITE. */
+/* Interpolates at (x, y); y is ignored by a 1-D table. Errors: WISE_E_NULL, WISE_E_NONFINITE,
+ * WISE_E_RANGE (an extrapolation so far out that it overflows). */
 WISE_API wise_status wise_table_eval(const wise_table *table, double x, double y, double *out);
 
 /* The table's shape: ny is 1 for a 1-D table. Errors: WISE_E_NULL (table). */

@@ -81,12 +81,13 @@ static wise_status column(const wise_craft *craft, const wise_state *base, doubl
 }
 
 wise_status wise_linearize(const wise_craft *craft, const wise_state *state,
-                           double a[WISE_LINEAR_NX * WISE_LINEAR_NX], double b[WISE_LINEAR_NX * WISE_LINEAR_NU])
+                           double a_out[WISE_LINEAR_NX * WISE_LINEAR_NX], double b_out[WISE_LINEAR_NX * WISE_LINEAR_NU])
 {
     double x[WISE_LINEAR_NX], u[WISE_LINEAR_NU], f0[WISE_LINEAR_NX];
+    double a[WISE_LINEAR_NX * WISE_LINEAR_NX], b[WISE_LINEAR_NX * WISE_LINEAR_NU];
     wise_status st;
     int j;
-    if (!craft || !state || !a || !b) return WISE_E_NULL;
+    if (!craft || !state || !a_out || !b_out) return WISE_E_NULL;
     wisei_linear_vars(state, x, u);
     if (fabs(fabs(x[WISE_LX_THETA]) - 0.5 * WISEI_PI) < 1e-6) return WISE_E_RANGE;
     if ((st = wisei_linear_rates(craft, state, x, u, f0)) != WISE_OK) return st;
@@ -105,5 +106,10 @@ wise_status wise_linearize(const wise_craft *craft, const wise_state *state,
         if (j == 3) u[3] = state->controls.power;
         if (st != WISE_OK) return st;
     }
+    /* A state of 1e100 m/s differences to infinities: no linear model, and nothing written. */
+    if (!wisei_all_finite(a, WISE_LINEAR_NX * WISE_LINEAR_NX) || !wisei_all_finite(b, WISE_LINEAR_NX * WISE_LINEAR_NU))
+        return WISE_E_RANGE;
+    memcpy(a_out, a, sizeof a);
+    memcpy(b_out, b, sizeof b);
     return WISE_OK;
 }

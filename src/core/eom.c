@@ -33,6 +33,10 @@ wise_status wisei_condition(const wise_craft *craft, double t, const double *y,
     c->height = c->altitude - craft->def.float_height;
     st = craft->atmosphere.eval(craft->atmosphere.ctx, c->altitude, &c->air);
     if (st != WISE_OK) return st;
+    /* A user's atmosphere is a model like the others: what it gives must be air. */
+    if (!wisei_all_finite(&c->air.temperature, 4) || !(c->air.density > 0.0) || !(c->air.sound_speed > 0.0) ||
+        !(c->air.temperature > 0.0) || !(c->air.pressure > 0.0))
+        return WISE_E_MODEL;
     c->mach = c->air.sound_speed > 0.0 ? V / c->air.sound_speed : 0.0;
     c->g = craft->def.g;
     c->mass = y[Y_M];
@@ -188,6 +192,8 @@ wise_status wise_derivatives(const wise_craft *craft, const wise_state *state, w
     if (!craft || !state || !out) return WISE_E_NULL;
     st = wisei_eval(craft, state->time, state->y, &state->controls, yd, NULL);
     if (st != WISE_OK) return st;
+    /* Finite forces on a state of huge magnitudes can still give infinite rates. */
+    if (!wisei_all_finite(yd, WISE_STATE_DIM)) return WISE_E_RANGE;
     out->pos_ned_dot = v3(yd[Y_X], yd[Y_X + 1], yd[Y_X + 2]);
     out->vel_body_dot = v3(yd[Y_U], yd[Y_U + 1], yd[Y_U + 2]);
     out->rates_body_dot = v3(yd[Y_P], yd[Y_P + 1], yd[Y_P + 2]);

@@ -70,6 +70,7 @@ static void update_kinematics(wise_condition *c)
 wise_status wise_condition_set_air(wise_condition *c, double V, double alpha, double beta)
 {
     if (!c) return WISE_E_NULL;
+    if (!wisei_size_ok(c->size, sizeof *c, sizeof *c)) return WISE_E_SIZE; /* it writes every field */
     if (!isfinite(V) || !isfinite(alpha) || !isfinite(beta)) return WISE_E_NONFINITE;
     if (V < 0.0 || fabs(alpha) > WISEI_PI || fabs(beta) > 0.5 * WISEI_PI) return WISE_E_RANGE;
     c->vel_body = v3(V * cos(alpha) * cos(beta), V * sin(beta), V * sin(alpha) * cos(beta));
@@ -83,6 +84,7 @@ wise_status wise_condition_set_air(wise_condition *c, double V, double alpha, do
 wise_status wise_condition_set_attitude(wise_condition *c, wise_euler e)
 {
     if (!c) return WISE_E_NULL;
+    if (!wisei_size_ok(c->size, sizeof *c, sizeof *c)) return WISE_E_SIZE;
     if (!isfinite(e.phi) || !isfinite(e.theta) || !isfinite(e.psi)) return WISE_E_NONFINITE;
     wisei_quat_from_euler(&e, &c->quat);
     wisei_dcm_from_quat(&c->quat, &c->dcm);

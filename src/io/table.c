@@ -111,7 +111,12 @@ wise_status wise_table_eval(const wise_table *t, double x, double y, double *out
 {
     if (!t || !out) return WISE_E_NULL;
     if (!isfinite(x) || (t->ny > 1 && !isfinite(y))) return WISE_E_NONFINITE;
-    *out = wisei_table_lookup(t, x, y);
+    {
+        double v = wisei_table_lookup(t, x, y);
+        /* linear extrapolation to 1e308 overflows: out of the table's range, not infinity */
+        if (!isfinite(v)) return WISE_E_RANGE;
+        *out = v;
+    }
     return WISE_OK;
 }
 

@@ -5,6 +5,9 @@
 #include "core/internal.h"
 #include "core/vec.h"
 
+/* The deepest a hull is immersed, m: WISE_HULL_MAX_DEPTH of hull.h. */
+#define WISEI_IMMERSION_MAX_DEPTH WISE_HULL_MAX_DEPTH
+
 typedef struct sums {
     double vol;
     wise_vec3 m1;                   /* first moment of volume */
@@ -88,6 +91,8 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
     n = out->size;
     if (!wisei_size_ok(n, sizeof(wise_immersion), sizeof(wise_immersion))) return WISE_E_SIZE;
     if (!v3_finite(pos) || !wisei_all_finite(&C->m[0][0], 9)) return WISE_E_NONFINITE;
+    /* Deeper than any water, the moments about the surface overflow: refused, not infinite. */
+    if (fabs(pos.z) > WISEI_IMMERSION_MAX_DEPTH) return WISE_E_RANGE;
     if (wisei_hull_dry(h, pos, C)) {
         memset(out, 0, n);
         out->size = n;
@@ -139,6 +144,9 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
                 im.wetted_length[k] = s.xmax[k] - s.xmin[k];
             }
         }
+        if (!isfinite(im.volume) || !v3_finite(im.buoyancy_centre) || !isfinite(im.waterplane_xx) ||
+            !isfinite(im.waterplane_yy) || !isfinite(im.waterplane_xy))
+            return WISE_E_RANGE;
         memcpy(out, &im, n);
         out->size = n;
     }

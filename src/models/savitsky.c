@@ -31,7 +31,11 @@ wise_status wise_schoenherr_cf(double re, double *cf)
     if (!cf) return WISE_E_NULL;
     if (!isfinite(re)) return WISE_E_NONFINITE;
     if (!(re > 0.0)) return WISE_E_RANGE;
-    *cf = wisei_schoenherr(re);
+    {
+        double v = wisei_schoenherr(re);
+        if (!isfinite(v) || !(v > 0.0)) return WISE_E_RANGE; /* Re far outside any water flow */
+        *cf = v;
+    }
     return WISE_OK;
 }
 
@@ -50,7 +54,11 @@ wise_status wise_savitsky_cl0(double trim, double lambda, double cv, double *cl0
     if (!cl0) return WISE_E_NULL;
     if (!isfinite(trim) || !isfinite(lambda) || !isfinite(cv)) return WISE_E_NONFINITE;
     if (trim < 0.0 || lambda < 0.0 || !(cv > 0.0)) return WISE_E_RANGE;
-    *cl0 = wisei_savitsky_cl0(trim * DEG_PER_RAD, lambda, cv);
+    {
+        double v = wisei_savitsky_cl0(trim * DEG_PER_RAD, lambda, cv);
+        if (!isfinite(v)) return WISE_E_RANGE;
+        *cl0 = v;
+    }
     return WISE_OK;
 }
 
@@ -59,7 +67,11 @@ wise_status wise_savitsky_clbeta(double cl0, double deadrise, double *clbeta)
     if (!clbeta) return WISE_E_NULL;
     if (!isfinite(cl0) || !isfinite(deadrise)) return WISE_E_NONFINITE;
     if (cl0 < 0.0 || deadrise < 0.0) return WISE_E_RANGE;
-    *clbeta = wisei_savitsky_clbeta(cl0, deadrise * DEG_PER_RAD);
+    {
+        double v = wisei_savitsky_clbeta(cl0, deadrise * DEG_PER_RAD);
+        if (!isfinite(v)) return WISE_E_RANGE;
+        *clbeta = v;
+    }
     return WISE_OK;
 }
 
@@ -84,7 +96,8 @@ wise_status wise_savitsky_cl0_from_clbeta(double clbeta, double deadrise, double
     if (!cl0) return WISE_E_NULL;
     if (!isfinite(clbeta) || !isfinite(deadrise)) return WISE_E_NONFINITE;
     if (clbeta < 0.0 || deadrise < 0.0 || clbeta < wisei_savitsky_clbeta(lo, beta)) return WISE_E_RANGE;
-    while (wisei_savitsky_clbeta(hi, beta) < clbeta) hi *= 2.0;
+    while (wisei_savitsky_clbeta(hi, beta) < clbeta && isfinite(hi)) hi *= 2.0;
+    if (!isfinite(hi) || !isfinite(lo)) return WISE_E_RANGE;
     *cl0 = bisect(clbeta_of, &beta, clbeta, lo, hi);
     return WISE_OK;
 }
@@ -99,8 +112,13 @@ wise_status wise_savitsky_lambda(double cl0, double trim, double cv, double *lam
     if (!(trim > 0.0) || cl0 < 0.0 || !(cv > 0.0)) return WISE_E_RANGE;
     p[0] = trim * DEG_PER_RAD;
     p[1] = cv;
-    while (wisei_savitsky_cl0(p[0], hi, cv) < cl0) hi *= 2.0;
-    *lambda = bisect(cl0_of, p, cl0, 0.0, hi);
+    while (wisei_savitsky_cl0(p[0], hi, cv) < cl0 && isfinite(hi)) hi *= 2.0;
+    if (!isfinite(hi)) return WISE_E_RANGE;
+    {
+        double v = bisect(cl0_of, p, cl0, 0.0, hi);
+        if (!isfinite(v)) return WISE_E_RANGE;
+        *lambda = v;
+    }
     return WISE_OK;
 }
 
@@ -114,7 +132,11 @@ wise_status wise_savitsky_centre(double lambda, double cv, double *lp_over_b)
     if (!lp_over_b) return WISE_E_NULL;
     if (!isfinite(lambda) || !isfinite(cv)) return WISE_E_NONFINITE;
     if (!(lambda > 0.0) || !(cv > 0.0)) return WISE_E_RANGE;
-    *lp_over_b = wisei_savitsky_centre(lambda, cv);
+    {
+        double v = wisei_savitsky_centre(lambda, cv);
+        if (!isfinite(v)) return WISE_E_RANGE;
+        *lp_over_b = v;
+    }
     return WISE_OK;
 }
 

@@ -120,6 +120,15 @@ wise_status wise_pilot_create(const wise_pilot_def *def, const wise_control_limi
     if (!(def->rate > 0.0)) return WISE_E_RANGE;
     for (i = 1; i < ng; i++)
         if (g[i] < 0.0) return WISE_E_RANGE;
+    {
+        /* A hold's target must be a number; its window may run to +infinity but not from NaN. */
+        const wise_hold *h[5] = {&def->bank, &def->sideslip, &def->height, &def->airspeed, &def->heading};
+        for (i = 0; i < 5; i++) {
+            if (!h[i]->enabled) continue;
+            if (!isfinite(h[i]->target) || isnan(h[i]->t_start) || isnan(h[i]->t_end)) return WISE_E_NONFINITE;
+            if (h[i]->t_start > h[i]->t_end) return WISE_E_RANGE;
+        }
+    }
     p = (pilot *)calloc(1, sizeof *p);
     if (!p) return WISE_E_NOMEM;
     p->d = *def;

@@ -83,7 +83,9 @@ wise_status wise_schedule_eval(const wise_schedule *s, double t, const wise_cont
     double v[WISE_CHANNEL_COUNT];
     int i;
     if (!s || !base || !out) return WISE_E_NULL;
-    if (!isfinite(t)) return WISE_E_NONFINITE;
+    if (!isfinite(t) || !isfinite(base->elevator) || !isfinite(base->aileron) || !isfinite(base->rudder) ||
+        !isfinite(base->power))
+        return WISE_E_NONFINITE;
     v[0] = base->elevator; v[1] = base->aileron; v[2] = base->rudder; v[3] = base->power;
     for (i = 0; i < WISE_CHANNEL_COUNT; i++)
         if (s->ch[i].n) v[i] = channel_value(&s->ch[i], t);
