@@ -36,7 +36,7 @@ LIB_SRC := $(sort $(wildcard src/core/*.c src/env/*.c src/models/*.c src/analysi
 # The WiSE-8's tables, validated and turned into C by tools/datagen at build time.
 DATA_CSV := $(sort $(wildcard data/wise8/*.csv))
 DATAGEN := $(BUILD)/tools/datagen
-DATAGEN_SRC := tools/datagen.c src/io/csv.c src/io/table.c src/io/table_csv.c src/io/units.c \
+DATAGEN_SRC := tools/datagen.c src/io/csv.c src/io/clocale.c src/io/table.c src/io/table_csv.c src/io/units.c \
                src/io/errinfo.c src/core/status.c
 GEN_C := $(BUILD)/gen/wise8_data.c
 # The shipped scenarios, compiled in as text.
@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: fly-check bench-web wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: locale-check fly-check bench-web wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -142,7 +142,7 @@ test-run: $(TEST_BIN)
 
 # Every part runs, whatever the others do; the closing line counts passed, failed and skipped.
 CHECK_PARTS := test-run asan-check tsan-check datagen-check cli-check examples-check python-check header-check \
-  symbols-check install-check abi-check fly-check web-node-check web-browser-check
+  symbols-check install-check abi-check locale-check fly-check web-node-check web-browser-check
 check:
 	@sh tests/deps.sh .ci/packages
 	@sh tests/run_checks.sh "$(MAKE)" $(BUILD) $(CHECK_PARTS)
@@ -177,6 +177,19 @@ python-check: $(BUILD)/libwise.so
 	@if command -v $(PYTHON) >/dev/null 2>&1; then \
 	  WISE_LIBRARY=$(CURDIR)/$(SHARED) WISE_CHECK_DIR=$(CURDIR)/$(BUILD)/check $(PYTHON) -m unittest discover -s bindings/python/tests; \
 	else echo "python-check: $(PYTHON) not found; the Python binding is not tested"; exit 1; fi
+
+# The readers and writers in a comma-decimal host locale (de_DE, generated into build/locale).
+$(BUILD)/tests/locale_numbers: tests/locale_numbers.c tests/testutil.h $(STATIC) | deps-test
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(ALL_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CMOCKA_CFLAGS) $< -o $@ $(ALL_LDFLAGS) $(STATIC) $(CMOCKA_LIBS) -lm
+
+locale-check: $(BUILD)/tests/locale_numbers
+	@if ! command -v localedef >/dev/null 2>&1 || [ ! -d /usr/share/i18n/locales ] || [ ! -f /usr/share/i18n/locales/de_DE ]; then \
+	  sh tests/skip.sh $(BUILD) locale-check "localedef or the de_DE locale source not found (Debian: locales)"; \
+	else mkdir -p $(BUILD)/locale && \
+	  { [ -d $(BUILD)/locale/de_DE.UTF-8 ] || localedef -i de_DE -f UTF-8 $(BUILD)/locale/de_DE.UTF-8 >/dev/null 2>&1 || true; } && \
+	  LOCPATH=$(CURDIR)/$(BUILD)/locale ./$(BUILD)/tests/locale_numbers && \
+	  echo "locale-check: CSV, scenario files and summaries read and written the same under de_DE.UTF-8"; fi
 
 # wise fly: real-time pacing, and a fake FlightGear on 127.0.0.1 (net_fdm in, net_ctrls out).
 fly-check: $(CLI) $(BUILD)/libwise.so

@@ -8,6 +8,7 @@
 #include "wise/table.h"
 #include "errinfo.h"
 #include "csv.h"
+#include "clocale.h"
 
 #define MAX_BYTES (4u << 20)
 #define MAX_LINE 4096
@@ -230,9 +231,12 @@ int wisei_parse_number(const char *s, double *out)
 {
     char *end;
     double v;
+    wisei_c_numbers cn;
     if (!s || !*s) return 0;
     errno = 0;
+    wisei_c_numbers_begin(&cn); /* "0.5" is a half whatever the host's locale */
     v = strtod(s, &end);
+    wisei_c_numbers_end(&cn);
     while (*end == ' ' || *end == '\t') end++;
     if (*end != '\0' || !isfinite(v)) return 0;
     *out = v;

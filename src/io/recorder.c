@@ -10,6 +10,7 @@
 #include "core/vec.h"
 #include "errinfo.h"
 #include "recorder.h"
+#include "clocale.h"
 #include "core/sized.h"
 
 #define RAD2DEG (180.0 / WISEI_PI)
@@ -93,6 +94,7 @@ wise_status wise_record_state(const wise_craft *craft, const wise_state *state, 
 typedef struct csv_sink {
     wisei_part_file out;
     int failed;
+    wisei_c_numbers cn; /* rows in the C locale: "0.5", never "0,5" */
 } csv_sink;
 
 static const char *const slot_prefix[WISE_SLOT_COUNT] = {"aero", "hydro", "prop", "gravity"};
@@ -115,6 +117,7 @@ static wise_status csv_write(void *ctx, const wise_record *r)
     csv_sink *s = (csv_sink *)ctx;
     FILE *f = s->out.f;
     int i;
+    wisei_c_numbers_enter(&s->cn);
     fprintf(f, "%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", r->time, r->pos_ned.x, r->pos_ned.y,
             r->pos_ned.z, r->height, r->altitude, r->vel_body.x, r->vel_body.y, r->vel_body.z, r->airspeed);
     fprintf(f, ",%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", r->alpha * RAD2DEG, r->beta * RAD2DEG,
@@ -128,6 +131,7 @@ static wise_status csv_write(void *ctx, const wise_record *r)
     fprintf(f, ",%.6f,%.4f,%.4f,%.3f,%.4f,%.4f,%.4f,%.4f,%.5f\n", r->fuel_flow, r->airspeed_kt, r->altitude_m,
             r->vertical_speed_fpm, r->heading_deg, r->bank_deg, r->path_angle_deg, r->sideslip_deg,
             r->turn_rate_dps);
+    wisei_c_numbers_leave(&s->cn);
     if (ferror(f)) {
         s->failed = 1;
         return WISE_E_IO;
@@ -149,6 +153,7 @@ static void csv_close(void *ctx)
     csv_sink *s = (csv_sink *)ctx;
     if (!s) return;
     if (s->out.f) csv_finish(s);
+    wisei_c_numbers_close(&s->cn);
     free(s);
 }
 
@@ -162,6 +167,7 @@ wise_status wise_sink_csv(const char *path, int overwrite, wise_sink *out)
         free(s);
         return st;
     }
+    wisei_c_numbers_open(&s->cn);
     write_header(s->out.f);
     *out = wise_sink_default();
     out->ctx = s;

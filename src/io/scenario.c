@@ -9,6 +9,7 @@
 #include "errinfo.h"
 #include "csv.h"
 #include "core/vec.h"
+#include "clocale.h"
 
 #define MAX_BYTES (64 * 1024)
 #define MAX_LINES 1000
@@ -369,6 +370,7 @@ wise_status wise_scenario_parse(const char *text, size_t len, const char *source
     char line[MAX_LINE + 2];
     size_t i = 0;
     wise_status st = WISE_OK;
+    wisei_c_numbers cn;
     if (!out) return WISE_E_NULL;
     *out = NULL;
     if (!text) return WISE_E_NULL;
@@ -380,6 +382,7 @@ wise_status wise_scenario_parse(const char *text, size_t len, const char *source
     rd.s = (wise_scenario *)malloc(sizeof *rd.s);
     if (!rd.s) return WISE_E_NOMEM;
     defaults(rd.s);
+    wisei_c_numbers_begin(&cn); /* the messages' numbers too: "outside 0.01 to 3600" */
     while (i < len && st == WISE_OK) {
         size_t n = 0;
         rd.line++;
@@ -394,6 +397,7 @@ wise_status wise_scenario_parse(const char *text, size_t len, const char *source
         st = parse_line(&rd, line);
     }
     if (st == WISE_OK) st = check(&rd);
+    wisei_c_numbers_end(&cn);
     if (st != WISE_OK) {
         free(rd.s);
         return st;

@@ -7,6 +7,7 @@
 #include "core/rotation.h"
 #include "core/vec.h"
 #include "errinfo.h"
+#include "clocale.h"
 
 #define MAX_KEYS 200000
 
@@ -155,7 +156,12 @@ static wise_status x3d_finish(void *ctx)
     x3d *s = (x3d *)ctx;
     int ok;
     if (!s->out.f) return WISE_OK;
-    if (s->n >= 1) write_scene(s->out.f, s);
+    if (s->n >= 1) {
+        wisei_c_numbers cn;
+        wisei_c_numbers_begin(&cn);
+        write_scene(s->out.f, s);
+        wisei_c_numbers_end(&cn);
+    }
     ok = s->n >= 1 && fflush(s->out.f) == 0 && !ferror(s->out.f);
     if (!wisei_part_finish(&s->out, ok) && s->n >= 1) return WISE_E_IO;
     return WISE_OK;

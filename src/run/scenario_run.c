@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "io/scenario.h"
+#include "io/clocale.h"
 #include "core/internal.h"
 #include "core/rotation.h"
 #include "core/vec.h"
@@ -367,7 +368,12 @@ wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int over
     rd.output_rate = sc->output_rate > 0 ? sc->output_rate : 50.0;
     summary->run_status = wise_run(craft, state, &rd, &res);
     summary->t_end = res.t_end;
-    summarise(sc, &k, &res, summary);
+    {
+        wisei_c_numbers cn; /* labels as "V at 31 s", "H = 0.72 m" in every locale */
+        wisei_c_numbers_begin(&cn);
+        summarise(sc, &k, &res, summary);
+        wisei_c_numbers_end(&cn);
+    }
     st = WISE_OK;
 done:
     /* The time history is the run's output: a file that could not be completed is an error. */
