@@ -350,6 +350,79 @@ static void test_no_wrong_answers(void **unused)
     wise_hull_destroy(hull);
 }
 
+/* The hull under water: the cross-flow force stays bounded as the waterplane vanishes, and a
+ * run astern at 60 m/s ends with a finite state. */
+static void test_forces_stay_bounded(void **unused)
+{
+    wise_craft *c;
+    wise_state *s;
+    wise_forces f = wise_forces_default();
+    double fy_deep = 0, z;
+    int kind;
+    (void)unused;
+    assert_ok(wise_wise8_create(NULL, &c));
+    assert_ok(wise_state_create(c, &s));
+    assert_ok(wise_state_set_vel_body(s, (wise_vec3){0, 5, 0}));
+    for (z = 0.6; z <= 3.01; z += 0.2) {
+        assert_ok(wise_state_set_pos_ned(s, (wise_vec3){0, 0, z}));
+        assert_ok(wise_craft_forces(c, s, &f));
+        /* 0.5 rho Cd (length x height) v^2 for a 10 m by 2.5 m hull: about 3e5 N, not 2.5e9 */
+        assert_true(fabs(f.slot[WISE_SLOT_HYDRO].force.y) < 0.5 * 1000 * 1.0 * (10 * 2.5) * 25 * 1.2);
+        if (z > 2.0) {
+            if (fy_deep == 0) fy_deep = f.slot[WISE_SLOT_HYDRO].force.y;
+            assert_close(f.slot[WISE_SLOT_HYDRO].force.y, fy_deep, 1e-6 * fabs(fy_deep)); /* wholly under */
+        }
+    }
+    wise_state_destroy(s);
+    wise_craft_destroy(c);
+    for (kind = WISE_WISE8_HYDRO_HULL; kind <= WISE_WISE8_HYDRO_TABLES; kind++) {
+        wise_wise8_options o = wise_wise8_options_default();
+        wise_trim_request q = wise_trim_request_default();
+        wise_trim_result r = wise_trim_result_default();
+        wise_run_def d = wise_run_def_default();
+        wise_run_result rr = wise_run_result_default();
+        double y[WISE_STATE_DIM];
+        o.hydro = kind;
+        assert_ok(wise_wise8_create(&o, &c));
+        assert_ok(wise_state_create(c, &s));
+        q.kind = WISE_TRIM_REST;
+        assert_ok(wise_trim(c, &q, &r, s));
+        assert_ok(wise_state_set_vel_body(s, (wise_vec3){-60, 0, 0}));
+        d.t_end = 30;
+        d.dt = 2e-3;
+        assert_ok(wise_run(c, s, &d, &rr));
+        assert_ok(wise_state_get_vector(s, y));
+        for (z = 0; z < WISE_STATE_DIM; z++) assert_true(isfinite(y[(int)z]));
+        wise_state_destroy(s);
+        wise_craft_destroy(c);
+    }
+}
+
+/* A cube is a hull; the same cube with a corner pushed through its bottom is closed and outward
+ * edge by edge, yet crosses itself: refused. */
+static void test_self_intersecting_mesh(void **unused)
+{
+    double v[24];
+    const int tri[36] = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 5, 0, 5, 4,
+                         2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+    wise_hull *h = NULL;
+    double vol;
+    int i;
+    (void)unused;
+    for (i = 0; i < 8; i++) {
+        v[3 * i] = i & 1;
+        v[3 * i + 1] = (i >> 1) & 1;
+        v[3 * i + 2] = (i >> 2) & 1;
+    }
+    assert_ok(wise_hull_create_mesh(v, 8, tri, NULL, 12, &h));
+    assert_ok(wise_hull_volume(h, &vol, NULL));
+    assert_close(vol, 1.0, 1e-12);
+    wise_hull_destroy(h);
+    v[21] = 0.4; v[22] = 0.3; v[23] = -1.0; /* corner 7 through the bottom face */
+    assert_status(wise_hull_create_mesh(v, 8, tri, NULL, 12, &h), WISE_E_ARGUMENT);
+    assert_null(h);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -360,6 +433,8 @@ int main(void)
         cmocka_unit_test(test_huge_quaternion),
         cmocka_unit_test(test_output_never_lost),
         cmocka_unit_test(test_no_wrong_answers),
+        cmocka_unit_test(test_forces_stay_bounded),
+        cmocka_unit_test(test_self_intersecting_mesh),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -80,6 +80,84 @@ static wise_status check_bodies(const double *v, size_t nv, const int *t, size_t
     return st;
 }
 
+/* Does the open segment p..q pierce the interior of triangle abc? (Moller-Trumbore, with the
+ * ends and the triangle's rim excluded by eps: meeting at an edge or a corner is not crossing.) */
+static int segment_pierces(wise_vec3 p, wise_vec3 q, wise_vec3 a, wise_vec3 b, wise_vec3 c, double eps)
+{
+    wise_vec3 d = v3_sub(q, p), e1 = v3_sub(b, a), e2 = v3_sub(c, a), h = v3_cross(d, e2), s, k;
+    double det = v3_dot(e1, h), u, w, r;
+    if (fabs(det) < 1e-300) return 0; /* parallel (coplanar overlaps are not looked for) */
+    s = v3_sub(p, a);
+    u = v3_dot(s, h) / det;
+    k = v3_cross(s, e1);
+    w = v3_dot(d, k) / det;
+    r = v3_dot(e2, k) / det;
+    return u > eps && w > eps && u + w < 1.0 - eps && r > eps && r < 1.0 - eps;
+}
+
+typedef struct tri_box {
+    double lo[3], hi[3];
+    size_t i;
+} tri_box;
+
+static int cmp_box(const void *a, const void *b)
+{
+    double x = ((const tri_box *)a)->lo[0], y = ((const tri_box *)b)->lo[0];
+    return x < y ? -1 : x > y;
+}
+
+/* No two triangles that share no corner may cross: a folded or self-intersecting mesh is
+ * closed and outward by its edges yet encloses no well-defined volume (one tried reported five
+ * times its own). A sweep along x over the triangles' boxes keeps it near n log n. */
+static wise_status check_crossings(const double *v, const int *t, size_t nt)
+{
+    tri_box *b = (tri_box *)malloc(nt * sizeof *b);
+    double size = 0.0, eps;
+    size_t i, j;
+    int k, m;
+    if (!b) return WISE_E_NOMEM;
+    for (i = 0; i < nt; i++) {
+        for (k = 0; k < 3; k++) {
+            b[i].lo[k] = b[i].hi[k] = v[3 * t[3 * i] + k];
+            for (m = 1; m < 3; m++) {
+                double x = v[3 * t[3 * i + m] + k];
+                b[i].lo[k] = fmin(b[i].lo[k], x);
+                b[i].hi[k] = fmax(b[i].hi[k], x);
+            }
+            size = fmax(size, b[i].hi[k] - b[i].lo[k]);
+        }
+        b[i].i = i;
+    }
+    eps = 1e-9;
+    qsort(b, nt, sizeof *b, cmp_box);
+    for (i = 0; i < nt; i++) {
+        for (j = i + 1; j < nt && b[j].lo[0] <= b[i].hi[0] + eps * size; j++) {
+            const int *ta = t + 3 * b[i].i, *tb = t + 3 * b[j].i;
+            wise_vec3 A[3], B[3];
+            int shared = 0, hit = 0;
+            if (b[j].lo[1] > b[i].hi[1] || b[j].hi[1] < b[i].lo[1] || b[j].lo[2] > b[i].hi[2] || b[j].hi[2] < b[i].lo[2])
+                continue;
+            for (k = 0; k < 3; k++)
+                for (m = 0; m < 3; m++) shared |= ta[k] == tb[m];
+            if (shared) continue;
+            for (k = 0; k < 3; k++) {
+                A[k] = vert(v, ta[k]);
+                B[k] = vert(v, tb[k]);
+            }
+            for (k = 0; k < 3 && !hit; k++) {
+                hit = segment_pierces(A[k], A[(k + 1) % 3], B[0], B[1], B[2], eps) ||
+                      segment_pierces(B[k], B[(k + 1) % 3], A[0], A[1], A[2], eps);
+            }
+            if (hit) {
+                free(b);
+                return WISE_E_ARGUMENT;
+            }
+        }
+    }
+    free(b);
+    return WISE_OK;
+}
+
 wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const int *s, size_t nt,
                                  wise_hull **out)
 {
@@ -146,6 +224,7 @@ wise_status wise_hull_create_mesh(const double *v, size_t nv, const int *t, cons
             if (s[i] < 0 || s[i] >= WISE_SURFACE_COUNT) return WISE_E_RANGE;
     st = check_closed(t, nt, nv);
     if (st == WISE_OK) st = check_bodies(v, nv, t, nt);
+    if (st == WISE_OK) st = check_crossings(v, t, nt);
     if (st != WISE_OK) return st;
     return wisei_hull_from_mesh(v, nv, t, s, nt, out);
 }

@@ -109,14 +109,19 @@ static void friction(const wise_hydro_def *d, const wise_condition *c, const wis
     add_at(w, g->cb, v3(-0.5 * d->water_density * cf * area * fabs(u) * u, 0, 0));
 }
 
-/* Cross-flow drag on the immersed lateral area (volume * length / waterplane area), in strips
- * along the wetted length so that yawing is resisted too. */
+/* Cross-flow drag on the immersed lateral area (the mean draft, volume over waterplane area,
+ * times the wetted length), in strips along the wetted length so that yawing is resisted too.
+ * The draft is at most the hull's vertical extent: as the hull goes under, its waterplane vanishes and
+ * volume / area would grow without bound. */
 static void crossflow(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g, wise_wrench *w)
 {
-    double area, len = g->x_max - g->x_min, q;
+    double area, len = g->x_max - g->x_min, q, draft;
     int i;
-    if (!(g->wp_a > 1e-9) || !(len > 0.0) || d->crossflow_cd == 0.0) return;
-    area = g->volume * len / g->wp_a;
+    if (!(len > 0.0) || d->crossflow_cd == 0.0 || !(g->volume > 0.0)) return;
+    draft = g->wp_a > 1e-9 ? g->volume / g->wp_a : INFINITY;
+    if (g->depth_max > 0.0) draft = fmin(draft, g->depth_max);
+    if (!isfinite(draft)) return;
+    area = draft * len;
     q = 0.5 * d->water_density * d->crossflow_cd * area / STRIPS;
     for (i = 0; i < STRIPS; i++) {
         wise_vec3 r = v3(g->x_min + (i + 0.5) * len / STRIPS, 0.0, g->cb.z);

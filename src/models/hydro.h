@@ -22,6 +22,7 @@ typedef struct wisei_hydro_geom {
     double wet_area;     /* m^2, all surfaces */
     double wet_length;   /* m, overall */
     double x_min, x_max; /* wetted extent along body x */
+    double depth_max;    /* the hull's vertical extent, m: the deepest its lateral area reaches (0: unknown) */
     wisei_planing_state planing[2];
 } wisei_hydro_geom;
 

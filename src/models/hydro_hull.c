@@ -65,6 +65,10 @@ wise_status wisei_hull_geometry(const wise_hull *h, const wise_condition *c, wis
     g->x_min = im.wetted_x_min;
     g->x_max = im.wetted_x_max;
     g->wet_length = im.wetted_x_max - im.wetted_x_min;
+    /* The hull's vertical extent in this attitude: its box seen along the local vertical (the
+     * third column of C_bh is "down" in body axes). */
+    g->depth_max = 2.0 * (fabs(c->dcm.m[0][2]) * h->box_half.x + fabs(c->dcm.m[1][2]) * h->box_half.y +
+                          fabs(c->dcm.m[2][2]) * h->box_half.z);
     for (k = 0; k < 2; k++) {
         if (im.volume > 0.0) planing_state(&h->planing[k], c, &g->planing[k]);
         else g->planing[k].present = 0; /* dry: no forces at all */
