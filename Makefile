@@ -59,7 +59,7 @@ CLI := $(BUILD)/wise
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-.PHONY: locale-check fly-check bench-web wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
+.PHONY: fuzz fuzz-check locale-check fly-check bench-web wasm web web-build web-node-check web-browser-check asan-check all lib examples check test-run tsan-check datagen-check cli-check examples-check python-check install-python header-check symbols-check install-check abi-check \
         abi-baseline print-pydir bench run hydro-tables hull-report install install-lib install-headers install-pc install-bin uninstall clean \
         help deps-test
 
@@ -142,7 +142,7 @@ test-run: $(TEST_BIN)
 
 # Every part runs, whatever the others do; the closing line counts passed, failed and skipped.
 CHECK_PARTS := test-run asan-check tsan-check datagen-check cli-check examples-check python-check header-check \
-  symbols-check install-check abi-check locale-check fly-check web-node-check web-browser-check
+  symbols-check install-check abi-check locale-check fuzz-check fly-check web-node-check web-browser-check
 check:
 	@sh tests/deps.sh .ci/packages
 	@sh tests/run_checks.sh "$(MAKE)" $(BUILD) $(CHECK_PARTS)
@@ -190,6 +190,30 @@ locale-check: $(BUILD)/tests/locale_numbers
 	  { [ -d $(BUILD)/locale/de_DE.UTF-8 ] || localedef -i de_DE -f UTF-8 $(BUILD)/locale/de_DE.UTF-8 >/dev/null 2>&1 || true; } && \
 	  LOCPATH=$(CURDIR)/$(BUILD)/locale ./$(BUILD)/tests/locale_numbers && \
 	  echo "locale-check: CSV, scenario files and summaries read and written the same under de_DE.UTF-8"; fi
+
+# Fuzzing. make check replays the seed corpus (tests/fuzz/corpus/) through every target under
+# AddressSanitizer and UndefinedBehaviorSanitizer; make fuzz runs libFuzzer (clang) on each for
+# FUZZ_SECONDS, new inputs going to build/fuzz/corpus-TARGET.
+FUZZ_TARGETS := scenario csv hull api
+FUZZ_SECONDS ?= 60
+fuzz-check:
+	@$(MAKE) --no-print-directory BUILD=$(BUILD)/asan SANITIZE=1 OPT="-O1 -g" $(BUILD)/asan/libwise.a >/dev/null
+	@mkdir -p $(BUILD)/fuzz
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  $(CC) $(BASE_CFLAGS) -O1 -g $(SANITIZERS) tests/fuzz/fuzz_$$t.c tests/fuzz/replay.c -o $(BUILD)/fuzz/replay_$$t \
+	    $(BUILD)/asan/libwise.a -lm; \
+	  printf 'fuzz-check: %s: ' $$t; ./$(BUILD)/fuzz/replay_$$t tests/fuzz/corpus/$$t; done
+
+FUZZ_CC ?= clang
+fuzz: $(GEN_C) $(GEN_SCN)
+	@mkdir -p $(BUILD)/fuzz
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_CC) -std=c11 -O1 -g -fsanitize=fuzzer,address,undefined -ffp-contract=off -Iinclude -Isrc -I$(BUILD)/gen \
+	    tests/fuzz/fuzz_$$t.c $(LIB_SRC) $(GEN_C) $(GEN_SCN) -o $(BUILD)/fuzz/fuzz_$$t -lm; \
+	  mkdir -p $(BUILD)/fuzz/corpus-$$t; \
+	  ./$(BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    $(BUILD)/fuzz/corpus-$$t tests/fuzz/corpus/$$t; done
 
 # wise fly: real-time pacing, and a fake FlightGear on 127.0.0.1 (net_fdm in, net_ctrls out).
 fly-check: $(CLI) $(BUILD)/libwise.so

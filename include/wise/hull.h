@@ -59,8 +59,8 @@ WISE_API wise_immersion wise_immersion_default(void);
  * triangle (NULL: all WISE_SURFACE_OTHER). The mesh must be closed: every edge shared by exactly
  * two triangles in opposite directions, and enclose a positive volume. Errors: WISE_E_NULL,
  * WISE_E_RANGE (an index or surface out of range, fewer than 4 triangles), WISE_E_NONFINITE,
- * WISE_E_ARGUMENT (not closed, inside out, or two triangles without a common corner crossing
- * each other: a folded or self-intersecting mesh), WISE_E_NOMEM. */
+ * WISE_E_ARGUMENT (not closed, inside out, a triangle without area, or two triangles that are
+ * not neighbours crossing each other: a folded or self-intersecting mesh), WISE_E_NOMEM. */
 WISE_API wise_status wise_hull_create_mesh(const double *vertices, size_t nvert, const int *triangles,
                                            const int *surfaces, size_t ntri, wise_hull **out);
 

@@ -49,7 +49,8 @@ WISE_API const char *wise_scenario_builtin_name(size_t index);
 /* Destroys a scenario. NULL is a no-op. */
 WISE_API void wise_scenario_destroy(wise_scenario *scenario);
 
-/* The scenario's name and one-line title (static until the scenario is destroyed). */
+/* The scenario's name and one-line title (static until the scenario is destroyed); "" for a
+ * NULL scenario, never NULL. */
 WISE_API const char *wise_scenario_name(const wise_scenario *scenario);
 WISE_API const char *wise_scenario_title(const wise_scenario *scenario);
 

@@ -430,5 +430,6 @@ wise_status wise_scenario_load(const char *path, wise_scenario **out, wise_error
 
 void wise_scenario_destroy(wise_scenario *s) { free(s); }
 
-const char *wise_scenario_name(const wise_scenario *s) { return s ? s->name : NULL; }
-const char *wise_scenario_title(const wise_scenario *s) { return s ? s->title : NULL; }
+/* Never NULL: a host that prints the name of a scenario it failed to load prints nothing. */
+const char *wise_scenario_name(const wise_scenario *s) { return s ? s->name : ""; }
+const char *wise_scenario_title(const wise_scenario *s) { return s ? s->title : ""; }

@@ -106,7 +106,8 @@ static int cmp_box(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* No two triangles that share no corner may cross: a folded or self-intersecting mesh is
+/* No two triangles that are not neighbours may cross, and none may be degenerate (no area): a
+ * folded or self-intersecting mesh is
  * closed and outward by its edges yet encloses no well-defined volume (one tried reported five
  * times its own). A sweep along x over the triangles' boxes keeps it near n log n. */
 static wise_status check_crossings(const double *v, const int *t, size_t nt)
@@ -129,6 +130,13 @@ static wise_status check_crossings(const double *v, const int *t, size_t nt)
         b[i].i = i;
     }
     eps = 1e-9;
+    for (i = 0; i < nt; i++) {
+        wise_vec3 a = vert(v, t[3 * i]), e1 = v3_sub(vert(v, t[3 * i + 1]), a), e2 = v3_sub(vert(v, t[3 * i + 2]), a);
+        if (!(v3_norm(v3_cross(e1, e2)) > 1e-12 * size * size)) {
+            free(b);
+            return WISE_E_ARGUMENT;
+        }
+    }
     qsort(b, nt, sizeof *b, cmp_box);
     for (i = 0; i < nt; i++) {
         for (j = i + 1; j < nt && b[j].lo[0] <= b[i].hi[0] + eps * size; j++) {
@@ -138,8 +146,10 @@ static wise_status check_crossings(const double *v, const int *t, size_t nt)
             if (b[j].lo[1] > b[i].hi[1] || b[j].hi[1] < b[i].lo[1] || b[j].lo[2] > b[i].hi[2] || b[j].hi[2] < b[i].lo[2])
                 continue;
             for (k = 0; k < 3; k++)
-                for (m = 0; m < 3; m++) shared |= ta[k] == tb[m];
-            if (shared) continue;
+                for (m = 0; m < 3; m++) shared += ta[k] == tb[m];
+            /* Neighbours across an edge meet along it; a common corner alone still lets two
+             * triangles cross elsewhere, and the strict test below ignores the corner itself. */
+            if (shared >= 2) continue;
             for (k = 0; k < 3; k++) {
                 A[k] = vert(v, ta[k]);
                 B[k] = vert(v, tb[k]);
