@@ -212,7 +212,7 @@ fuzz: $(GEN_C) $(GEN_SCN)
 	  $(FUZZ_CC) -std=c11 -O1 -g -fsanitize=fuzzer,address,undefined -ffp-contract=off -Iinclude -Isrc -I$(BUILD)/gen \
 	    tests/fuzz/fuzz_$$t.c $(LIB_SRC) $(GEN_C) $(GEN_SCN) -o $(BUILD)/fuzz/fuzz_$$t -lm; \
 	  mkdir -p $(BUILD)/fuzz/corpus-$$t; \
-	  ./$(BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  ./$(BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -artifact_prefix=$(BUILD)/fuzz/ \
 	    $(BUILD)/fuzz/corpus-$$t tests/fuzz/corpus/$$t; done
 
 # wise fly: real-time pacing, and a fake FlightGear on 127.0.0.1 (net_fdm in, net_ctrls out).
@@ -428,8 +428,11 @@ clean:
 help:
 	@echo "make            build libwise.a, libwise.so.$(MAJOR) and the examples into $(BUILD)/"
 	@echo "make run        the main job"
-	@echo "make check      all tests, again under ASan+UBSan, headers, exported symbols, install, ABI"
+	@echo "make check      every test part, then one line: N passed, N failed, N skipped"
 	@echo "make bench      benchmark programs (they print figures, assert nothing about time)"
+	@echo "make wasm       the library as WebAssembly (Debian's emscripten) into $(BUILD)/web/js/"
+	@echo "make web        build the live station and serve it on http://127.0.0.1:$(PORT)/"
+	@echo "make fuzz       every fuzz target under libFuzzer for FUZZ_SECONDS (60) each"
 	@echo "make install    library, headers and wise.pc under PREFIX ($(PREFIX)), honours DESTDIR"
 	@echo "make uninstall  remove what install put there"
 	@echo "make clean      remove $(BUILD)/"

@@ -59,8 +59,10 @@ WISE_API wise_immersion wise_immersion_default(void);
  * triangle (NULL: all WISE_SURFACE_OTHER). The mesh must be closed: every edge shared by exactly
  * two triangles in opposite directions, and enclose a positive volume. Errors: WISE_E_NULL,
  * WISE_E_RANGE (an index or surface out of range, fewer than 4 triangles), WISE_E_NONFINITE,
- * WISE_E_ARGUMENT (not closed, inside out, a triangle without area, or two triangles that are
- * not neighbours crossing each other: a folded or self-intersecting mesh), WISE_E_NOMEM. */
+ * WISE_E_ARGUMENT (not closed, inside out, a triangle without area, two triangles that are not
+ * neighbours crossing each other, or neighbours folded flat onto each other: a folded or
+ * self-intersecting mesh; coplanar overlaps of triangles that are not neighbours are not looked
+ * for), WISE_E_NOMEM. */
 WISE_API wise_status wise_hull_create_mesh(const double *vertices, size_t nvert, const int *triangles,
                                            const int *surfaces, size_t ntri, wise_hull **out);
 

@@ -147,9 +147,19 @@ static wise_status check_crossings(const double *v, const int *t, size_t nt)
                 continue;
             for (k = 0; k < 3; k++)
                 for (m = 0; m < 3; m++) shared += ta[k] == tb[m];
-            /* Neighbours across an edge meet along it; a common corner alone still lets two
-             * triangles cross elsewhere, and the strict test below ignores the corner itself. */
-            if (shared >= 2) continue;
+            /* Neighbours across an edge meet along it, unless folded flat onto each other (a
+             * sheet of no thickness: their normals opposite); a common corner alone still lets
+             * two triangles cross elsewhere, and the strict test below ignores the corner. */
+            if (shared >= 2) {
+                wise_vec3 a0 = vert(v, ta[0]), b0 = vert(v, tb[0]);
+                wise_vec3 na = v3_cross(v3_sub(vert(v, ta[1]), a0), v3_sub(vert(v, ta[2]), a0));
+                wise_vec3 nb = v3_cross(v3_sub(vert(v, tb[1]), b0), v3_sub(vert(v, tb[2]), b0));
+                if (v3_dot(na, nb) < -(1.0 - 1e-9) * v3_norm(na) * v3_norm(nb)) {
+                    free(b);
+                    return WISE_E_ARGUMENT;
+                }
+                continue;
+            }
             for (k = 0; k < 3; k++) {
                 A[k] = vert(v, ta[k]);
                 B[k] = vert(v, tb[k]);
