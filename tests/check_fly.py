@@ -101,6 +101,28 @@ def pacing(prog):
     return wall, float(lag.group(1))
 
 
+def interrupt(prog):
+    """Ctrl-C: the flight stops at once, says where, and its time history is complete and in place."""
+    import signal
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "fly.csv")
+        proc = subprocess.Popen([prog, "fly", "cruise", "--end", "60", "--out", out], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        time.sleep(1.5)
+        proc.send_signal(signal.SIGINT)
+        so, se = proc.communicate(timeout=10)
+        check(proc.returncode == 0, "wise fly after Ctrl-C exited %s: %s" % (proc.returncode, se))
+        m = re.search(r"stopped by Ctrl-C at t = ([0-9.]+) s", so)
+        check(m is not None and 0.5 < float(m.group(1)) < 5, "no clean stop reported:\n" + so)
+        check(not os.path.exists(out + ".part"), "a .part was left behind")
+        with open(out) as f:
+            lines = f.read().splitlines()
+        check(len(lines) > 10 and lines[0].startswith("time [s],"), "the time history is not there")
+        check(all(len(l.split(",")) == len(lines[0].split(",")) for l in lines), "a half-written row")
+        return float(m.group(1)), len(lines) - 1
+
+
 def loopback(prog):
     assert FDM_SIZE == 408 and CTRLS_SIZE == 744, (FDM_SIZE, CTRLS_SIZE)
     fg_in = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -168,7 +190,9 @@ def loopback(prog):
 def main():
     prog = sys.argv[1]
     wall, lag = pacing(prog)
+    t_int, rows = interrupt(prog)
     packets, used, ignored, t_step, v_fg, v_off = loopback(prog)
+    print("check-fly: Ctrl-C at t = %.2f s left a whole time history of %d rows" % (t_int, rows))
     print("check-fly: a 10 s real-time flight took %.3f s of wall time (worst lag %.2f ms); against a fake FlightGear "
           "on 127.0.0.1: %d net_fdm packets received, %d net_ctrls used and %d bad ones ignored, the throttle step "
           "at t = %.2f s gives %.3f m/s against %.3f m/s offline" % (wall, lag, packets, used, ignored, t_step, v_fg, v_off))
