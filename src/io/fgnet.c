@@ -7,6 +7,7 @@
 #include <string.h>
 #include "wise/net.h"
 #include "wise/state.h"
+#include "wise/craft.h"
 #include "core/internal.h"
 #include "core/sized.h"
 #include "core/vec.h"
@@ -117,8 +118,7 @@ static double norm_deflection(double v, double lo, double hi)
 wise_status wise_fg_fdm_encode(const wise_record *r, const wise_geo_origin *o, const wise_control_limits *limits,
                                double unix_time, unsigned char out[WISE_FG_FDM_SIZE])
 {
-    const wise_control_limits dflt = {-30 * WISEI_DEG, 30 * WISEI_DEG, -30 * WISEI_DEG, 30 * WISEI_DEG,
-                                      -30 * WISEI_DEG, 30 * WISEI_DEG};
+    const wise_control_limits dflt = wise_craft_def_default().limits; /* +-30 deg */
     const wise_control_limits *L = limits ? limits : &dflt;
     unsigned char b[WISE_FG_FDM_SIZE];
     packer p = {b, 0};

@@ -11,8 +11,6 @@
 #include <time.h>
 #include <unistd.h>
 #include "wise/net.h"
-#include "core/internal.h"
-#include "core/vec.h"
 
 typedef struct fgfs_sink {
     int fd;
@@ -49,8 +47,7 @@ static void fgfs_close(void *ctx)
 wise_status wise_sink_fgfs(const char *host, int port, double rate, const wise_geo_origin *origin,
                            const wise_control_limits *limits, wise_sink *out)
 {
-    const wise_control_limits dflt = {-30 * WISEI_DEG, 30 * WISEI_DEG, -30 * WISEI_DEG, 30 * WISEI_DEG,
-                                      -30 * WISEI_DEG, 30 * WISEI_DEG};
+    const wise_control_limits dflt = wise_craft_def_default().limits; /* +-30 deg */
     struct addrinfo hints, *res = NULL, *ai;
     char service[16];
     fgfs_sink *s;

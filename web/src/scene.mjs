@@ -272,9 +272,10 @@ export class StationScene {
     this.parts.aileronRight.rotation.x = -u.aileron;
     this.parts.aileronLeft.rotation.x = u.aileron;
     this.parts.rudder.rotation.x = -u.rudder;
-    // The propeller at 2500 rpm at full power (data/wise8/propulsion.csv), slowed 20 times so
-    // that the eye can follow it, and idling at 600 rpm.
-    const rpm = 600 + 1900 * u.power;
+    // The propeller at 2500 rpm at full power (data/wise8/propulsion.csv) and as the cube root of
+    // the power below (a fixed-pitch propeller; the rpm sent to FlightGear follows the same law),
+    // drawn 20 times slower so that the eye can follow it.
+    const rpm = 2500 * Math.cbrt(Math.max(0, u.power));
     this.propAngle += ((rpm / 60) * 2 * Math.PI * (pose.dt || 0)) / 20;
     this.parts.prop.rotation.x = this.propAngle;
     this.shadow.position.set(x, 0.05, z);
