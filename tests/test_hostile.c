@@ -423,6 +423,42 @@ static void test_self_intersecting_mesh(void **unused)
     assert_null(h);
 }
 
+/* Record times come from the record's index: at 50 Hz the 1291st record is at exactly 25.8 s,
+ * and the last one, at the end of the run, is kept. */
+typedef struct times { double t[4096]; int n; } times;
+
+static wise_status keep_time(void *ctx, const wise_record *rec)
+{
+    times *k = ctx;
+    if (k->n < 4096) k->t[k->n++] = rec->time;
+    return WISE_OK;
+}
+
+static void test_record_times(void **unused)
+{
+    wise_state *s;
+    wise_craft *c = cruise(&s);
+    wise_run_def d = wise_run_def_default();
+    wise_run_result r = wise_run_result_default();
+    wise_sink k = wise_sink_default();
+    static times tk;
+    int i;
+    (void)unused;
+    tk.n = 0;
+    k.write = keep_time;
+    k.ctx = &tk;
+    d.t_end = 35;
+    d.dt = 0.01;
+    d.sink = &k;
+    d.output_rate = 50;
+    assert_ok(wise_run(c, s, &d, &r));
+    assert_int_equal(tk.n, 35 * 50 + 1);
+    for (i = 0; i < tk.n; i++)
+        if (tk.t[i] != (double)i / 50.0) fail_msg("record %d at %.17g s, not %.17g", i, tk.t[i], (double)i / 50.0);
+    wise_state_destroy(s);
+    wise_craft_destroy(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -435,6 +471,7 @@ int main(void)
         cmocka_unit_test(test_no_wrong_answers),
         cmocka_unit_test(test_forces_stay_bounded),
         cmocka_unit_test(test_self_intersecting_mesh),
+        cmocka_unit_test(test_record_times),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

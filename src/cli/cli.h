@@ -2,12 +2,19 @@
 #ifndef WISE_CLI_CLI_H
 #define WISE_CLI_CLI_H
 
+#include <stdio.h>
 #include <wise/wise.h>
 #include "args.h"
 
 int cmd_trim(int argc, char **argv, int modes);
 int cmd_run(int argc, char **argv);
 int cmd_fly(int argc, char **argv);
+
+/* The shipped scenarios, a line each: name and title (from the library, so never stale). */
+void cli_print_builtins(FILE *f);
+
+/* The shipped scenarios' names, comma-separated, into buf. */
+void cli_builtin_names(char *buf, size_t cap);
 
 /* A shipped scenario by name, or a scenario file; prints why not (as 'wise COMMAND: ...') and
  * returns 0. */

@@ -10,13 +10,8 @@ static const char run_help[] =
     "usage: wise run CASE|FILE [--out FILE.csv] [--x3d FILE.x3d] [--force]\n"
     "\n"
     "Flies a scenario and prints its summary as 'label: value unit' lines. CASE is one of the\n"
-    "thesis' flights shipped with the library:\n"
-    "  takeoff          from rest at full power, elevator -12 deg at 25 s (Table 4.1)\n"
-    "  cruise           trimmed at 40 m/s, H = 1.7 m, controls held (Table 4.2)\n"
-    "  turn             600 m turn at 40 m/s, H = 2 m, bank, sideslip, height, speed held (4.3)\n"
-    "  turn-open-loop   the thesis' open-loop turn controls, nobody holding the bank (Fig. 4.32)\n"
-    "  landing          from H = 2 m at 30 m/s, power at idle, to rest on the water (4.4)\n"
-    "or FILE is a scenario file of your own (its format: the README, 'Scenario files').\n"
+    "thesis' flights shipped with the library (listed below), or FILE is a scenario file of your\n"
+    "own (its format: the README, 'Scenario files').\n"
     "\n"
     "  --out FILE.csv   write the time history there (every signal, one column each, units in\n"
     "                   the header); an existing file is kept unless --force is given\n"
@@ -70,6 +65,7 @@ int cmd_run(int argc, char **argv)
     if (!cli_parse(argc, argv, 2, o, n, pos, 1, &npos, "run")) return 2;
     if (cli_get(o, n, "help")) {
         fputs(run_help, stdout);
+        cli_print_builtins(stdout);
         return 0;
     }
     if (npos != 1) {

@@ -12,6 +12,28 @@ static int is_builtin(const char *name)
     return 0;
 }
 
+void cli_print_builtins(FILE *f)
+{
+    size_t i;
+    const char *b;
+    fputs("\nshipped flights:\n", f);
+    for (i = 0; (b = wise_scenario_builtin_name(i)) != NULL; i++) {
+        wise_scenario *sc;
+        if (wise_scenario_builtin(b, &sc) != WISE_OK) continue;
+        fprintf(f, "  %-16s %s\n", b, wise_scenario_title(sc));
+        wise_scenario_destroy(sc);
+    }
+}
+
+void cli_builtin_names(char *buf, size_t cap)
+{
+    size_t i, at = 0;
+    const char *b;
+    buf[0] = '\0';
+    for (i = 0; (b = wise_scenario_builtin_name(i)) != NULL && at < cap; i++)
+        at += (size_t)snprintf(buf + at, cap - at, "%s%s", i ? ", " : "", b);
+}
+
 int cli_load_scenario(const char *command, const char *name, wise_scenario **out)
 {
     wise_error_info err = wise_error_info_default();
@@ -21,8 +43,9 @@ int cli_load_scenario(const char *command, const char *name, wise_scenario **out
     } else {
         st = wise_scenario_load(name, out, &err);
         if (st == WISE_E_IO && !strchr(name, '/') && !strchr(name, '.')) {
-            fprintf(stderr, "wise %s: '%s' is neither a shipped case (takeoff, cruise, turn, turn-open-loop, landing) nor a file\n",
-                    command, name);
+            char names[512];
+            cli_builtin_names(names, sizeof names);
+            fprintf(stderr, "wise %s: '%s' is neither a shipped case (%s) nor a file\n", command, name, names);
             return 0;
         }
     }

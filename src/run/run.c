@@ -37,6 +37,8 @@ typedef struct run {
     wise_controls base, u; /* the state's own controls; those in force */
     double period;         /* control sample period, s */
     double next_output;
+    double t_first;  /* the first record's time: output k is due at t_first + k / rate */
+    long n_output;   /* records written */
     double g_prev[MAX_EVENTS];
 } run;
 
@@ -198,11 +200,14 @@ static wise_status after_step(run *r, const wisei_dense *d, double *t1, double *
     }
     memcpy(r->g_prev, g, r->def->nevents * sizeof(double));
     if (r->def->sink && r->def->output_rate > 0.0) {
-        while (r->next_output <= *t1 + 1e-12) {
+        /* Due times from the record's index, not a running sum: 1/50 s added 1290 times is not
+         * 25.8 s, and the last record of a run would be lost to the drift. */
+        while (r->next_output <= *t1 + 1e-9) {
             double yo[NY], to = fmin(r->next_output, *t1);
             wisei_dense_eval(d, to, yo);
             if ((st = record(r, to, yo)) != WISE_OK) return st;
-            r->next_output += 1.0 / r->def->output_rate;
+            r->n_output++;
+            r->next_output = r->t_first + (double)r->n_output / r->def->output_rate;
         }
     }
     return WISE_OK;
@@ -252,6 +257,8 @@ wise_status wise_run(const wise_craft *craft, wise_state *state, const wise_run_
     r.next_output = t;
     if (def->sink && def->output_rate > 0.0) {
         if ((st = record(&r, t, y)) != WISE_OK) goto done;
+        r.t_first = t;
+        r.n_output = 1;
         r.next_output = t + 1.0 / def->output_rate;
     }
     if ((st = wisei_eval(craft, t, y, &r.u, k1, NULL)) != WISE_OK) goto done;
