@@ -44,6 +44,8 @@ expect 2 "neither a shipped case" "$wise" run hovercraft
 expect 2 "cannot open the file" "$wise" run "$dir/missing.scn"
 printf '[run]\nend = 10\n[schedule]\nelevator = step 0:0 5:1 3:2\n' > "$dir/bad.scn"
 expect 2 "bad.scn:4: the times of 'elevator' must increase" "$wise" run "$dir/bad.scn"
+printf '[run]\nend = 5\n[schedule]\naileron = step 0:0 2:25\n' > "$dir/limit.scn"
+expect 2 "limit.scn:4: 'aileron' = 25 deg at 2 s is beyond the WiSE-8's aileron limit of +-20 deg" "$wise" run "$dir/limit.scn"
 printf '[craft]\nthrust = vp\nthrust = esdu\n' > "$dir/dup.scn"
 expect 2 "dup.scn:3: 'thrust' in [craft] is already given on line 2" "$wise" run "$dir/dup.scn"
 printf '[run]\nname = mine\nend = 1\n[initial]\nkind = trim\nspeed = 40\nheight = 1.7\n' > "$dir/mine.scn"

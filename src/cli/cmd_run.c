@@ -43,6 +43,22 @@ static void print_line(const wise_summary_line *l)
     else printf("%s: %.3g %s\n", l->label, l->value, l->unit);
 }
 
+/* What a pilot would want told about where the flight ended. */
+static void warn_end(const wise_scenario *sc, const wise_summary *s)
+{
+    wise_scenario_info info = wise_scenario_info_default();
+    double v;
+    wise_scenario_get_info(sc, &info);
+    if (wise_summary_get(s, "end H", &v) == WISE_OK && v < -0.5)
+        printf("warning: the craft ends in the water (H = %.2f m)\n", v);
+    if (wise_summary_get(s, "wing tip clearance (least)", &v) == WISE_OK && v < 0.0)
+        printf("warning: a wing tip touched the water (least clearance %.2f m)\n", v);
+    if (wise_summary_get(s, "end sideslip", &v) == WISE_OK && fabs(v) > 5.0)
+        printf("warning: the sideslip ends at %.1f deg\n", v);
+    if (!info.pilot && wise_summary_get(s, "heading change", &v) == WISE_OK && fabs(v) > 20.0)
+        printf("warning: with no pilot holding it, the heading wandered by %.0f deg\n", v);
+}
+
 /* Nonzero when both paths name one existing file (links and ./ included). */
 static int same_file(const char *a, const char *b)
 {
@@ -122,6 +138,7 @@ int cmd_run(int argc, char **argv)
     }
     printf("%s: %s\n", wise_scenario_name(sc), wise_scenario_title(sc));
     for (i = 0; i < sum.count; i++) print_line(&sum.line[i]);
+    warn_end(sc, &sum);
     if (out) printf("time history: %s\n", out);
     if (x3d) printf("3-D replay: %s\n", x3d);
     if (sum.run_status != WISE_OK) {

@@ -185,7 +185,15 @@ static wise_status key_schedule(reader *rd, const char *k, char *v)
         if (c == WISE_CHANNEL_POWER) {
             if ((st = number(rd, k, colon + 1, 0, 1, &val)) != WISE_OK) return st;
         } else {
+            /* A scenario flies the WiSE-8: its deflections must be within the craft's limits
+             * (data/wise8/mass_geometry.csv), said here with the line, not at 0 s of the run. */
+            static const char *const limit_name[] = {"elevator_limit", "aileron_limit", "rudder_limit"};
+            double lim = 0.5 * WISEI_PI;
             if ((st = number(rd, k, colon + 1, -90, 90, &val)) != WISE_OK) return st;
+            wise_wise8_value("mass_geometry", limit_name[c], &lim);
+            lim *= 180.0 / WISEI_PI;
+            if (fabs(val) > lim + 1e-9)
+                return FAIL("'%s' = %s deg at %s s is beyond the WiSE-8's %s limit of +-%g deg", k, colon + 1, w[i], k, lim);
             val *= WISEI_DEG;
         }
         if (i > 1 && !(t > sc->t[i - 2])) return FAIL("the times of '%s' must increase (%s after %g)", k, w[i], sc->t[i - 2]);

@@ -71,6 +71,8 @@ typedef struct tracker {
     double hmin, hmax, bmin, bmax, tip_min;
     double fit[10]; /* sums for the circle fit */
     double psi_prev, turned; /* heading change, unwrapped */
+    double path;             /* distance flown along the path, m */
+    long nrec;
     wise_record last;
 } tracker;
 
@@ -120,6 +122,7 @@ static wise_status track(void *ctx, const wise_record *r)
             k->tip_min = fmin(k->tip_min, -z);
         }
     }
+    if (k->nrec++) k->path += v3_norm(v3_sub(r->pos_ned, k->last.pos_ned));
     k->last = *r;
     return WISE_OK;
 }
@@ -239,6 +242,17 @@ static void summarise(const wise_scenario *sc, const tracker *k, const wise_run_
         add(s, "heading change", k->turned * 180.0 / WISEI_PI, "deg");
     }
     if (sc->has_tip) add(s, "wing tip clearance (least)", k->tip_min, "m");
+    /* Where every flight ends, whatever its [report] asks: the CLI warns from these. */
+    add(s, "end V", k->last.airspeed, "m/s");
+    add(s, "end H", k->last.height, "m");
+    add(s, "end x (north)", k->last.pos_ned.x, "m");
+    add(s, "end y (east)", k->last.pos_ned.y, "m");
+    add(s, "path flown", k->path, "m");
+    add(s, "end heading", k->last.heading_deg, "deg");
+    if (!sc->turn_report) add(s, "heading change", k->turned * 180.0 / WISEI_PI, "deg");
+    add(s, "end bank", k->last.bank_deg, "deg");
+    add(s, "end sideslip", k->last.sideslip_deg, "deg");
+    add(s, "end pitch", k->last.euler.theta * 180.0 / WISEI_PI, "deg");
     if (sc->rest) {
         add(s, "V at end", k->last.airspeed, "m/s");
         add(s, "H at end", k->last.height, "m");
