@@ -20,6 +20,9 @@ expect 0 "commands:" "$wise" --help
 expect 2 "usage: wise COMMAND" "$wise"
 expect 2 "unknown command 'hover'" "$wise" hover
 expect 2 "which flight?" "$wise" fly
+expect 0 "landing-planing" "$wise" scenarios
+expect 0 "[initial]" "$wise" show cruise
+expect 2 "which shipped flight? (cruise, landing-planing" "$wise" show hovercraft
 expect 0 "--controls udp:[HOST:]PORT" "$wise" fly --help
 expect 2 "--controls wants udp:PORT or udp:HOST:PORT, not 'tcp:5501'" "$wise" fly cruise --controls tcp:5501
 expect 2 "--fgfs wants HOST:PORT, not 'localhost'" "$wise" fly cruise --fgfs localhost
@@ -50,6 +53,9 @@ printf '[craft]\nthrust = vp\nthrust = esdu\n' > "$dir/dup.scn"
 expect 2 "dup.scn:3: 'thrust' in [craft] is already given on line 2" "$wise" run "$dir/dup.scn"
 printf '[run]\nname = mine\nend = 1\n[initial]\nkind = trim\nspeed = 40\nheight = 1.7\n' > "$dir/mine.scn"
 expect 0 "end time: 1.00 s" "$wise" run "$dir/mine.scn"
+expect 0 '"run_status": "WISE_OK"' "$wise" run "$dir/mine.scn" --json
+if command -v python3 >/dev/null 2>&1 && ! "$wise" run "$dir/mine.scn" --json | python3 -c 'import json, sys; d = json.load(sys.stdin); assert d["summary"][0]["label"] == "end time"'; then
+    echo "check-cli: --json is not the summary as JSON"; fails=$((fails + 1)); fi
 echo "keep me" > "$dir/out.csv"
 expect 2 "exists; not replacing it" "$wise" run "$dir/mine.scn" --out "$dir/out.csv"
 if [ "$(cat "$dir/out.csv")" != "keep me" ]; then echo "check-cli: an existing output file was changed"; fails=$((fails + 1)); fi

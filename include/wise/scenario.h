@@ -46,6 +46,10 @@ WISE_API wise_status wise_scenario_builtin(const char *name, wise_scenario **out
 /* The names of the shipped scenarios, NULL after the last: wise_scenario_builtin_name(0), ... */
 WISE_API const char *wise_scenario_builtin_name(size_t index);
 
+/* The text of a shipped scenario, as data/scenarios/NAME.scn holds it (static, NUL-terminated),
+ * to read or to start a scenario of one's own from; NULL for no such name (or NULL). */
+WISE_API const char *wise_scenario_builtin_text(const char *name);
+
 /* Destroys a scenario. NULL is a no-op. */
 WISE_API void wise_scenario_destroy(wise_scenario *scenario);
 

@@ -7,7 +7,7 @@
 #include "cli.h"
 
 static const char run_help[] =
-    "usage: wise run CASE|FILE [--out FILE.csv] [--x3d FILE.x3d] [--force]\n"
+    "usage: wise run CASE|FILE [--out FILE.csv] [--x3d FILE.x3d] [--force] [--json]\n"
     "\n"
     "Flies a scenario and prints its summary as 'label: value unit' lines. CASE is one of the\n"
     "thesis' flights shipped with the library (listed below), or FILE is a scenario file of your\n"
@@ -18,7 +18,9 @@ static const char run_help[] =
     "  --x3d FILE.x3d   write a 3-D replay of the flight there: the craft over the water with\n"
     "                   the thesis' observers as viewpoints (cockpit, behind, right, right-front,\n"
     "                   left-front); open it in any X3D viewer (view3dscene, X_ITE)\n"
-    "  --force          replace FILE.csv or FILE.x3d if it exists\n";
+    "  --force          replace FILE.csv or FILE.x3d if it exists\n"
+    "  --json           print the summary as one JSON object: name, title, run_status, t_end,\n"
+    "                   summary (label, value or null, unit), warnings, time_history, replay\n";
 
 /* Which of FILE and FILE.part is in the way, for the message. */
 static void exists_message(const char *path)
@@ -43,20 +45,67 @@ static void print_line(const wise_summary_line *l)
     else printf("%s: %.3g %s\n", l->label, l->value, l->unit);
 }
 
-/* What a pilot would want told about where the flight ended. */
-static void warn_end(const wise_scenario *sc, const wise_summary *s)
+#define MAX_WARNINGS 4
+
+/* What a pilot would want told about where the flight ended: up to MAX_WARNINGS sentences. */
+static int warnings_of(const wise_scenario *sc, const wise_summary *s, char w[MAX_WARNINGS][128])
 {
     wise_scenario_info info = wise_scenario_info_default();
     double v;
+    int n = 0;
     wise_scenario_get_info(sc, &info);
     if (wise_summary_get(s, "end H", &v) == WISE_OK && v < -0.5)
-        printf("warning: the craft ends in the water (H = %.2f m)\n", v);
+        snprintf(w[n++], 128, "the craft ends in the water (H = %.2f m)", v);
     if (wise_summary_get(s, "wing tip clearance (least)", &v) == WISE_OK && v < 0.0)
-        printf("warning: a wing tip touched the water (least clearance %.2f m)\n", v);
+        snprintf(w[n++], 128, "a wing tip touched the water (least clearance %.2f m)", v);
     if (wise_summary_get(s, "end sideslip", &v) == WISE_OK && fabs(v) > 5.0)
-        printf("warning: the sideslip ends at %.1f deg\n", v);
+        snprintf(w[n++], 128, "the sideslip ends at %.1f deg", v);
     if (!info.pilot && wise_summary_get(s, "heading change", &v) == WISE_OK && fabs(v) > 20.0)
-        printf("warning: with no pilot holding it, the heading wandered by %.0f deg\n", v);
+        snprintf(w[n++], 128, "with no pilot holding it, the heading wandered by %.0f deg", v);
+    return n;
+}
+
+/* A JSON string: the labels and messages are plain text, but quotes and backslashes are escaped. */
+static void json_string(const char *s)
+{
+    putchar('"');
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\') printf("\\%c", *s);
+        else if ((unsigned char)*s < 0x20) printf("\\u%04x", *s);
+        else putchar(*s);
+    }
+    putchar('"');
+}
+
+/* The summary as one JSON object (NaN, a figure not reached, is null). */
+static void print_json(const wise_scenario *sc, const wise_summary *s, char w[MAX_WARNINGS][128], int nw,
+                       const char *csv, const char *x3d)
+{
+    size_t i;
+    int k;
+    printf("{\"name\": ");
+    json_string(wise_scenario_name(sc));
+    printf(", \"title\": ");
+    json_string(wise_scenario_title(sc));
+    printf(", \"run_status\": \"%s\", \"t_end\": %.17g, \"summary\": [", wise_status_name(s->run_status), s->t_end);
+    for (i = 0; i < s->count; i++) {
+        printf("%s{\"label\": ", i ? ", " : "");
+        json_string(s->line[i].label);
+        if (isfinite(s->line[i].value)) printf(", \"value\": %.17g, \"unit\": ", s->line[i].value);
+        else printf(", \"value\": null, \"unit\": ");
+        json_string(s->line[i].unit);
+        putchar('}');
+    }
+    printf("], \"warnings\": [");
+    for (k = 0; k < nw; k++) {
+        if (k) printf(", ");
+        json_string(w[k]);
+    }
+    printf("], \"time_history\": ");
+    if (csv) json_string(csv); else printf("null");
+    printf(", \"replay\": ");
+    if (x3d) json_string(x3d); else printf("null");
+    printf("}\n");
 }
 
 /* Nonzero when both paths name one existing file (links and ./ included). */
@@ -68,10 +117,10 @@ static int same_file(const char *a, const char *b)
 
 int cmd_run(int argc, char **argv)
 {
-    cli_option o[] = {{"out", 1, NULL}, {"x3d", 1, NULL}, {"force", 0, NULL}, {"help", 0, NULL}};
+    cli_option o[] = {{"out", 1, NULL}, {"x3d", 1, NULL}, {"force", 0, NULL}, {"json", 0, NULL}, {"help", 0, NULL}};
     const int n = (int)(sizeof o / sizeof o[0]);
     const char *pos[1], *out, *x3d;
-    int force, replay_failed = 0;
+    int force, json, replay_failed = 0;
     wise_sink replay = wise_sink_default();
     int npos;
     size_t i;
@@ -91,6 +140,7 @@ int cmd_run(int argc, char **argv)
     out = cli_get(o, n, "out");
     x3d = cli_get(o, n, "x3d");
     force = cli_get(o, n, "force") != NULL;
+    json = cli_get(o, n, "json") != NULL;
     if ((out && !*out) || (x3d && !*x3d)) {
         fprintf(stderr, "wise run: %s needs a file name\n", out && !*out ? "--out" : "--x3d");
         return 2;
@@ -136,11 +186,19 @@ int cmd_run(int argc, char **argv)
         wise_scenario_destroy(sc);
         return 1;
     }
-    printf("%s: %s\n", wise_scenario_name(sc), wise_scenario_title(sc));
-    for (i = 0; i < sum.count; i++) print_line(&sum.line[i]);
-    warn_end(sc, &sum);
-    if (out) printf("time history: %s\n", out);
-    if (x3d) printf("3-D replay: %s\n", x3d);
+    {
+        char w[MAX_WARNINGS][128];
+        int nw = warnings_of(sc, &sum, w), k;
+        if (json) {
+            print_json(sc, &sum, w, nw, out, x3d);
+        } else {
+            printf("%s: %s\n", wise_scenario_name(sc), wise_scenario_title(sc));
+            for (i = 0; i < sum.count; i++) print_line(&sum.line[i]);
+            for (k = 0; k < nw; k++) printf("warning: %s\n", w[k]);
+            if (out) printf("time history: %s\n", out);
+            if (x3d) printf("3-D replay: %s\n", x3d);
+        }
+    }
     if (sum.run_status != WISE_OK) {
         fprintf(stderr, "wise run: the flight stopped at %.3f s: %s\n", sum.t_end, wise_status_str(sum.run_status));
         wise_scenario_destroy(sc);

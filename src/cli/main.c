@@ -14,6 +14,8 @@ static const char help[] =
     "  trim            trim steady level flight, a coordinated turn, or rest on the water\n"
     "  modes           trim, then the craft's linear modes about that condition\n"
     "  fly CASE|FILE   fly a scenario in real time, to and from FlightGear over UDP\n"
+    "  scenarios       list the shipped flights\n"
+    "  show NAME       print a shipped flight's scenario file (to start one of your own from)\n"
     "  version         the library's version\n"
     "\n"
     "'wise COMMAND --help' explains each command and its options. Units: SI, angles in degrees\n"
@@ -34,6 +36,25 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "modes") == 0) return cmd_trim(argc, argv, 1);
     if (strcmp(cmd, "run") == 0) return cmd_run(argc, argv);
     if (strcmp(cmd, "fly") == 0) return cmd_fly(argc, argv);
+    if (strcmp(cmd, "scenarios") == 0) {
+        if (argc > 2) {
+            fprintf(stderr, "wise scenarios: takes no arguments\n");
+            return 2;
+        }
+        cli_print_builtins(stdout);
+        return 0;
+    }
+    if (strcmp(cmd, "show") == 0) {
+        const char *text = argc == 3 ? wise_scenario_builtin_text(argv[2]) : NULL;
+        if (!text) {
+            char names[512];
+            cli_builtin_names(names, sizeof names);
+            fprintf(stderr, "wise show: which shipped flight? (%s)\n", names);
+            return 2;
+        }
+        fputs(text, stdout);
+        return 0;
+    }
     fprintf(stderr, "wise: unknown command '%s' (see 'wise --help')\n", cmd);
     return 2;
 }

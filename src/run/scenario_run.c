@@ -25,6 +25,15 @@ wise_status wise_scenario_builtin(const char *name, wise_scenario **out)
     return WISE_E_ARGUMENT;
 }
 
+const char *wise_scenario_builtin_text(const char *name)
+{
+    size_t i;
+    if (!name) return NULL;
+    for (i = 0; wisei_builtin_scenarios[i].name; i++)
+        if (strcmp(wisei_builtin_scenarios[i].name, name) == 0) return wisei_builtin_scenarios[i].text;
+    return NULL;
+}
+
 const char *wise_scenario_builtin_name(size_t index)
 {
     size_t i;
