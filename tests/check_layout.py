@@ -1,0 +1,91 @@
+"""The layout of every public struct, pinned: each member's name, offset and size as the C compiler
+lays them out, against the committed table abi/layout.txt. abidiff takes two members of one type
+swapped for harmless renames; this does not: a program built against the old header would set
+the viscosity when it meant the density. Members appended to a struct, and new structs, pass
+(they are listed); anything else that moved fails.
+
+Usage: check_layout.py CC HEADER_DIR BASELINE [--write]
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def structs(header_dir):
+    """{struct: [member, ...]} from 'typedef struct NAME { ... } NAME;' blocks of the headers."""
+    out = {}
+    for name in sorted(os.listdir(header_dir)):
+        if not name.endswith(".h"):
+            continue
+        text = open(os.path.join(header_dir, name)).read()
+        text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
+        for m in re.finditer(r"typedef struct (wise_\w+) \{(.*?)\} \1;", text, flags=re.S):
+            members = []
+            for decl in m.group(2).split(";"):
+                decl = " ".join(decl.split())
+                if not decl:
+                    continue
+                fn = re.match(r".*\(\s*\*\s*(\w+)\s*\)\s*\(.*", decl)
+                if fn:  # a function pointer member
+                    members.append(fn.group(1))
+                    continue
+                # "double a, b, c" or "wise_vec3 x" or "char label[64]" or "const char *name"
+                head, _, rest = decl.partition(" ")
+                while head.split()[-1] in ("const", "unsigned", "struct") and len(rest.split()) > 1:
+                    h2, _, rest = rest.partition(" ")
+                    head += " " + h2
+                for part in rest.split(","):
+                    ident = re.match(r"\s*\**\s*(\w+)", part)
+                    if ident:
+                        members.append(ident.group(1))
+            out[m.group(1)] = members
+    return out
+
+
+def layout(cc, header_dir, table):
+    src = ['#include <stdio.h>', '#include <stddef.h>', '#include <wise/wise.h>',
+           '#define M(T, m) printf("%s.%s %zu %zu\\n", #T, #m, offsetof(T, m), sizeof(((T *)0)->m))',
+           'int main(void) {']
+    for s, members in sorted(table.items()):
+        for m in members:
+            src.append("    M(%s, %s);" % (s, m))
+    src.append("    return 0; }")
+    with tempfile.TemporaryDirectory() as d:
+        c = os.path.join(d, "layout.c")
+        exe = os.path.join(d, "layout")
+        open(c, "w").write("\n".join(src) + "\n")
+        subprocess.run([cc, "-std=c11", "-I" + os.path.dirname(os.path.abspath(header_dir)), c, "-o", exe], check=True)
+        return subprocess.run([exe], check=True, capture_output=True, text=True).stdout.splitlines()
+
+
+def main():
+    cc, header_dir, baseline = sys.argv[1:4]
+    now = layout(cc, header_dir, structs(header_dir))
+    if "--write" in sys.argv:
+        with open(baseline, "w") as f:
+            f.write("# struct.member offset size, as the C compiler lays out include/wise/ (tests/check_layout.py)\n")
+            f.write("\n".join(now) + "\n")
+        print("layout: %d members written to %s" % (len(now), baseline))
+        return 0
+    old = [l for l in open(baseline).read().splitlines() if l and not l.startswith("#")]
+    current = {l.split()[0]: l for l in now}
+    bad = []
+    for l in old:
+        key = l.split()[0]
+        if current.get(key) != l:
+            bad.append("  %s: was '%s', now '%s'" % (key, l, current.get(key, "gone")))
+    added = sorted(set(current) - {l.split()[0] for l in old})
+    if bad:
+        print("layout-check: public struct members moved, resized, renamed or removed (an ABI break):")
+        print("\n".join(bad))
+        return 1
+    print("layout-check: %d members of %d public structs as in %s%s" % (
+        len(old), len({k.split(".")[0] for k in current}), baseline,
+        "; added since: " + ", ".join(added) if added else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
