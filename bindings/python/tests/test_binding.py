@@ -453,5 +453,20 @@ class TestLeaks(unittest.TestCase):
         self.assertLess(grown, 2048, "resident memory grew by %d KiB over 100,000 cycles" % grown)
 
 
+
+class TestFinding(unittest.TestCase):
+    def test_wise_library_naming_a_missing_file_is_an_error(self):
+        import subprocess
+        here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+        env = dict(os.environ, WISE_LIBRARY="/nonexistent/libwise.so.0", PYTHONPATH=here)
+        r = subprocess.run([sys.executable, "-c", "import wise"], env=env, capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("WISE_LIBRARY=/nonexistent/libwise.so.0 cannot be loaded", r.stderr)
+
+    def test_pyproject_version_is_the_library_header_version(self):
+        here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+        text = open(os.path.join(here, "pyproject.toml")).read()
+        self.assertIn('version = "%s"' % wise.version(), text)
+
 if __name__ == "__main__":
     unittest.main()

@@ -10,9 +10,6 @@ _here = os.path.dirname(os.path.abspath(__file__))
 
 
 def _candidates():
-    env = os.environ.get("WISE_LIBRARY")
-    if env:
-        yield env
     try:
         from . import _install  # written by make install: where the library went
         yield os.path.join(_install.LIBDIR, "libwise.so.%d" % WISE_VERSION_MAJOR)
@@ -28,6 +25,13 @@ def _candidates():
 
 def _load():
     tried = []
+    env = os.environ.get("WISE_LIBRARY")
+    if env:
+        # A library asked for by name is the one meant: never a silent fall-back to another copy.
+        try:
+            return ctypes.CDLL(env), env
+        except OSError as e:
+            raise ImportError("WISE_LIBRARY=%s cannot be loaded (%s)" % (env, e)) from None
     for path in _candidates():
         try:
             return ctypes.CDLL(path), path
