@@ -423,6 +423,37 @@ static void test_self_intersecting_mesh(void **unused)
     assert_null(h);
 }
 
+/* A model that fails is named with its own status, not only as WISE_E_MODEL. */
+static wise_status failing_hydro(void *ctx, const wise_condition *c, wise_wrench *out)
+{
+    (void)ctx; (void)c; (void)out;
+    return WISE_E_RANGE;
+}
+
+static void test_failing_model_named(void **unused)
+{
+    wise_craft *c;
+    wise_state *s;
+    wise_model m = wise_model_default();
+    wise_forces f = wise_forces_default();
+    int slot = 99;
+    wise_status st = 99;
+    (void)unused;
+    assert_ok(wise_wise8_create(NULL, &c));
+    assert_ok(wise_state_create(c, &s));
+    assert_ok(wise_craft_diagnose(c, s, &slot, &st));
+    assert_int_equal(slot, -1);
+    assert_int_equal(st, WISE_OK);
+    m.wrench = failing_hydro;
+    assert_ok(wise_craft_set_model(c, WISE_SLOT_HYDRO, &m));
+    assert_status(wise_craft_forces(c, s, &f), WISE_E_MODEL);
+    assert_ok(wise_craft_diagnose(c, s, &slot, &st));
+    assert_int_equal(slot, WISE_SLOT_HYDRO);
+    assert_int_equal(st, WISE_E_RANGE);
+    wise_state_destroy(s);
+    wise_craft_destroy(c);
+}
+
 /* Record times come from the record's index: at 50 Hz the 1291st record is at exactly 25.8 s,
  * and the last one, at the end of the run, is kept. */
 typedef struct times { double t[4096]; int n; } times;
@@ -472,6 +503,7 @@ int main(void)
         cmocka_unit_test(test_forces_stay_bounded),
         cmocka_unit_test(test_self_intersecting_mesh),
         cmocka_unit_test(test_record_times),
+        cmocka_unit_test(test_failing_model_named),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -194,6 +194,7 @@ R(wise_craft_slot_wrench)
     S(wise_craft_slot_wrench(f->craft, f->state, WISE_SLOT_AERO, NULL), WISE_E_NULL);
     S(wise_craft_slot_wrench(f->craft, f->state, (wise_slot)4, &w), WISE_E_RANGE);
 }
+R(wise_craft_diagnose) { int s; wise_status st; S(wise_craft_diagnose(NULL, f->state, &s, &st), WISE_E_NULL); S(wise_craft_diagnose(f->craft, f->state, NULL, &st), WISE_E_NULL); S(wise_craft_diagnose(f->craft, f->state, &s, NULL), WISE_E_NULL); }
 R(wise_derivatives) { wise_derivative d; S(wise_derivatives(NULL, f->state, &d), WISE_E_NULL); S(wise_derivatives(f->craft, NULL, &d), WISE_E_NULL); S(wise_derivatives(f->craft, f->state, NULL), WISE_E_NULL); }
 R(wise_step)
 {
@@ -569,7 +570,7 @@ static const row rows[] = {
     ROW(wise_state_get_euler), ROW(wise_state_get_dcm), ROW(wise_state_set_mass), ROW(wise_state_get_mass),
     ROW(wise_state_set_controls), ROW(wise_state_get_controls), ROW(wise_state_get_vector), ROW(wise_state_set_vector),
     ROW(wise_quat_from_euler), ROW(wise_euler_from_quat), ROW(wise_dcm_from_quat), ROW(wise_dcm_from_euler),
-    ROW(wise_forces_default), ROW(wise_craft_condition), ROW(wise_craft_forces), ROW(wise_craft_slot_wrench),
+    ROW(wise_forces_default), ROW(wise_craft_condition), ROW(wise_craft_forces), ROW(wise_craft_slot_wrench), ROW(wise_craft_diagnose),
     ROW(wise_derivatives), ROW(wise_step), ROW(wise_model_default), ROW(wise_atmosphere_default), ROW(wise_model_eval),
     ROW(wise_model_release), ROW(wise_model_gravity), ROW(wise_isa), ROW(wise_atmosphere_isa), ROW(wise_atmosphere_sea_level),
     ROW(wise_condition_default), ROW(wise_condition_set_air), ROW(wise_condition_set_attitude), ROW(wise_table_create_1d),

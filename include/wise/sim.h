@@ -56,6 +56,13 @@ WISE_API wise_status wise_craft_forces(const wise_craft *craft, const wise_state
 WISE_API wise_status wise_craft_slot_wrench(const wise_craft *craft, const wise_state *state,
                                             wise_slot slot, wise_wrench *out);
 
+/* Which force model fails for a state, when wise_craft_forces or wise_step says WISE_E_MODEL:
+ * *slot gets its wise_slot and *status the model's own status (WISE_E_NONFINITE when it
+ * returned OK with a value that is not finite); *slot is -1 and *status WISE_OK when every model
+ * answers. Errors: WISE_E_NULL, the condition's errors (as wise_craft_condition). */
+WISE_API wise_status wise_craft_diagnose(const wise_craft *craft, const wise_state *state, int *slot,
+                                         wise_status *status);
+
 /* The full state derivative. Errors: as wise_craft_forces, WISE_E_MASS, WISE_E_INERTIA (the
  * tensor at the state's time is not positive definite), WISE_E_RANGE (a state so large that its
  * rates overflow); *out is written only on success. */

@@ -185,6 +185,32 @@ wise_status wise_craft_slot_wrench(const wise_craft *craft, const wise_state *st
     return WISE_OK;
 }
 
+wise_status wise_craft_diagnose(const wise_craft *craft, const wise_state *state, int *slot, wise_status *status)
+{
+    wise_condition c = wise_condition_default();
+    wise_status st;
+    int i;
+    if (!craft || !state || !slot || !status) return WISE_E_NULL;
+    if ((st = wise_craft_condition(craft, state, &c)) != WISE_OK) return st;
+    *slot = -1;
+    *status = WISE_OK;
+    /* Slot by slot, as the sum does, so that the first to fail is the one named. */
+    for (i = 0; i < WISE_SLOT_COUNT; i++) {
+        const wise_model *m = &craft->slot[i];
+        wise_wrench w;
+        double ff = 0.0;
+        if (!m->wrench) continue;
+        st = wise_model_eval(m, &c, &w, &ff);
+        if (st == WISE_OK && (!wisei_all_finite(&w.force.x, 6) || !isfinite(ff))) st = WISE_E_NONFINITE;
+        if (st != WISE_OK) {
+            *slot = i;
+            *status = st;
+            return WISE_OK;
+        }
+    }
+    return WISE_OK;
+}
+
 wise_status wise_derivatives(const wise_craft *craft, const wise_state *state, wise_derivative *out)
 {
     double yd[WISE_STATE_DIM];
