@@ -70,7 +70,7 @@ static wise_status check_def(const wise_craft *c, const wise_state *s, const wis
     if (d->law && (!wisei_size_ok(d->law->size, sizeof *d->law, sizeof *d->law) || !d->law->update ||
                    !(d->law->rate > 0.0) || !isfinite(d->law->rate)))
         return WISE_E_RANGE;
-    if (d->sink && (!wisei_size_ok(d->sink->size, offsetof(wise_sink, finish), sizeof *d->sink) || !d->sink->write))
+    if (d->sink && !wisei_sink_ok(d->sink))
         return WISE_E_RANGE;
     if (d->schedule && wise_schedule_check(d->schedule, c, NULL, NULL) != WISE_OK) return WISE_E_RANGE;
     return WISE_OK;

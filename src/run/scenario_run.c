@@ -5,6 +5,7 @@
 #include <string.h>
 #include "io/scenario.h"
 #include "io/clocale.h"
+#include "io/recorder.h"
 #include "core/internal.h"
 #include "core/rotation.h"
 #include "core/vec.h"
@@ -356,7 +357,7 @@ wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int over
     size_t n;
     int i, pilot = 0;
     if (!sc || !summary) return WISE_E_NULL;
-    if (sink && (!wisei_size_ok(sink->size, offsetof(wise_sink, finish), sizeof *sink) || !sink->write))
+    if (sink && !wisei_sink_ok(sink))
         return WISE_E_RANGE;
     n = summary->size;
     if (!wisei_size_ok(n, sizeof *summary, sizeof *summary)) return WISE_E_SIZE;
