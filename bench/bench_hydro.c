@@ -1,35 +1,66 @@
-/* Hydrodynamics benchmark: force queries per second of the WiSE-8's table model and hull model,
- * on the water at 15 m/s, slightly pitched and rolled. Prints figures; asserts nothing. */
+/* Hydrodynamics benchmark: what one evaluation of each WiSE-8 water model costs, called as the
+ * integrator calls it (the model's wrench directly, not the checking wise_model_eval), on the
+ * water at 15 m/s, slightly pitched and rolled; and the hull's immersion alone, from the clip of
+ * its mesh and from its table. Best of 7 interleaved rounds, since this machine's figures move
+ * 10 to 40 % from one run to the next. Prints figures; asserts nothing. */
 #include <math.h>
+#include <stdlib.h>
 #include <wise/wise.h>
+#include "models/hydro.h"
+#include "models/hulltable.h"
 #include "bench.h"
 
-static double rate(int kind)
+#define ROUNDS 7
+#define KINDS 5
+
+static wise_condition cond;
+static wise_model models[3];
+static wise_hull *hull;
+static wisei_hulltable_touch touch;
+
+static void one(int k)
 {
-    wise_model m;
-    wise_condition c = wise_condition_default();
-    wise_craft_def d = wise_craft_def_default();
     wise_wrench w;
-    double r;
-    wise_wise8_craft_def(&d);
-    wise_wise8_hydro(kind, NULL, &m);
-    wise_condition_set_attitude(&c, (wise_euler){0.02, 0.01, 0.3});
-    wise_condition_set_air(&c, 15.0, 0.01, 0.0);
-    c.mass = 3200;
-    c.altitude = d.float_height + 0.1;
-    c.height = 0.1;
-    c.pos_ned.z = -c.altitude;
-    BENCH_RATE(0.5, 1000, wise_model_eval(&m, &c, &w, NULL), r);
-    wise_model_release(&m);
-    return r;
+    wisei_hydro_geom g;
+    if (k < 3) models[k].wrench(models[k].ctx, &cond, &w);
+    else if (k == 3) wisei_hull_geometry(hull, &cond, &g);
+    else wisei_hulltable_geometry(&wisei_wise8_hulltable, hull, &touch, cond.pos_ned.z, &cond.dcm, &g);
 }
 
 int main(void)
 {
-    double t = rate(WISE_WISE8_HYDRO_TABLES), h = rate(WISE_WISE8_HYDRO_HULL), ht = rate(WISE_WISE8_HYDRO_HULL_TABLE);
-    printf("== bench_hydro (one core)\n");
-    printf("%-34s %12.0f force queries/s\n", "hydro tables (+ floats mesh)", t);
-    printf("%-34s %12.0f force queries/s  (%.1f x slower than the tables)\n", "hydro hull mesh", h, t / h);
-    printf("%-34s %12.0f force queries/s  (%.1f x the hull mesh's rate)\n", "hydro hull mesh, tabulated", ht, ht / h);
+    static const int kinds[3] = {WISE_WISE8_HYDRO_TABLES, WISE_WISE8_HYDRO_HULL, WISE_WISE8_HYDRO_HULL_TABLE};
+    double ns[KINDS];
+    wise_craft_def d = wise_craft_def_default();
+    int k, r;
+    wise_wise8_craft_def(&d);
+    for (k = 0; k < 3; k++) wise_wise8_hydro(kinds[k], NULL, &models[k]);
+    wise_wise8_hull(&hull);
+    wisei_hulltable_candidates(&wisei_wise8_hulltable, hull, &touch);
+    cond = wise_condition_default();
+    wise_condition_set_attitude(&cond, (wise_euler){0.02, 0.01, 0.3});
+    wise_condition_set_air(&cond, 15.0, 0.01, 0.0);
+    cond.mass = 3200;
+    cond.g = WISE_G0;
+    cond.altitude = d.float_height + 0.1;
+    cond.height = 0.1;
+    cond.pos_ned.z = -cond.altitude;
+    for (k = 0; k < KINDS; k++) ns[k] = INFINITY;
+    for (r = 0; r < ROUNDS; r++)
+        for (k = 0; k < KINDS; k++) {
+            double rate;
+            BENCH_RATE(0.1, 1000, one(k), rate);
+            if (1e9 / rate < ns[k]) ns[k] = 1e9 / rate;
+        }
+    printf("== bench_hydro (one core; one evaluation, best of %d interleaved rounds)\n", ROUNDS);
+    printf("%-40s %8.0f ns\n", "hydro tables (+ floats mesh)", ns[0]);
+    printf("%-40s %8.0f ns\n", "hydro hull, exact clip (the default)", ns[1]);
+    printf("%-40s %8.0f ns  %.2f x cheaper than the exact clip (goal 5)\n", "hydro hull, tabulated", ns[2],
+           ns[1] / ns[2]);
+    printf("%-40s %8.0f ns\n", "  its immersion alone: the mesh's clip", ns[3]);
+    printf("%-40s %8.0f ns  %.2f x cheaper\n", "  its immersion alone: the table", ns[4], ns[3] / ns[4]);
+    free(touch.vertex);
+    wise_hull_destroy(hull);
+    for (k = 0; k < 3; k++) wise_model_release(&models[k]);
     return 0;
 }

@@ -9,15 +9,16 @@
  * 7 cm), so the table stays an option and the exact clip the default. */
 #include "testutil.h"
 
-/* the table's nodes (tools/hulltable.c): u = sqrt(immersion), pitch, roll */
+/* the table's nodes (tools/hulltable.c): u = sqrt(immersion), sin(pitch) from -5 to 8 deg,
+ * tan(roll) from -3 to 3 deg, evenly spaced */
 #define USTEP 0.03
 #define NU 33
-#define TLO (-5.0 * TEST_DEG)
-#define TSTEP (0.25 * TEST_DEG)
 #define NT 53
-#define PLO (-3.0 * TEST_DEG)
-#define PSTEP (1.0 * TEST_DEG)
 #define NP 7
+#define TLO sin(-5.0 * TEST_DEG)
+#define TSTEP ((sin(8.0 * TEST_DEG) - TLO) / (NT - 1))
+#define PLO tan(-3.0 * TEST_DEG)
+#define PSTEP ((tan(3.0 * TEST_DEG) - PLO) / (NP - 1))
 
 /* The stated bounds (README: the hull's table), N and N m, between the nodes: the hydrostatics
  * (at rest) within 600 N and 750 N m, the whole wrench at 12 m/s within 1.7 kN and 4.5 kN m.
@@ -91,7 +92,7 @@ static void test_table_against_the_exact_clip(void **state)
             for (k = 0; k < NP - half; k++)
                 for (j = 0; j < NT - half; j++)
                     for (i = 0; i < NU - half; i++) {
-                        double th = TLO + (j + 0.5 * half) * TSTEP, ph = PLO + (k + 0.5 * half) * PSTEP,
+                        double th = asin(TLO + (j + 0.5 * half) * TSTEP), ph = atan(PLO + (k + 0.5 * half) * PSTEP),
                                u = (i + 0.5 * half) * USTEP, z = u * u + touch_depth(th, ph), df, dm;
                         wise_wrench a, b;
                         wrench_at(&table, z, th, ph, speeds[s], &a);

@@ -6,6 +6,7 @@
  * coarsest whose interpolation error, measured against the exact clip by
  * tests/test_hulltable.c, stays within the bounds stated there.
  * Usage: hulltable OUT.c */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <wise/wise.h>
@@ -14,17 +15,28 @@
 #define DEG (3.14159265358979323846 / 180.0)
 
 /* u = sqrt(s), s the immersion (m: the CG's depth below the one at which the hull touches),
- * theta and phi (rad): first node, spacing, nodes */
-static const double lo[3] = {0.0, -5.0 * DEG, -3.0 * DEG};
-static const double step[3] = {0.03, 0.25 * DEG, 1.0 * DEG}; /* u = sqrt(s) to 0.96: s to 0.92 m */
+ * sin theta and tan phi (which the attitude matrix gives without a transcendental): nodes, and
+ * the ends of each axis. Pitch runs from -5 to 8 deg (52 intervals in sin theta, 0.25 deg
+ * apart within 0.003 deg), roll from -3 to 3 deg (6 intervals in tan phi, 1 deg apart within
+ * 0.002 deg). */
 static const int n[3] = {33, 53, 7};
+static void axes(double *lo, double *step)
+{
+    lo[0] = 0.0;
+    step[0] = 0.03; /* u = sqrt(s) to 0.96: s to 0.92 m */
+    lo[1] = sin(-5.0 * DEG);
+    step[1] = (sin(8.0 * DEG) - lo[1]) / (n[1] - 1);
+    lo[2] = tan(-3.0 * DEG);
+    step[2] = (tan(3.0 * DEG) - lo[2]) / (n[2] - 1);
+}
 
 int main(int argc, char **argv)
 {
     wise_hull *h = NULL;
     FILE *f;
-    double q[WISEI_HT_STRIDE];
+    double q[WISEI_HT_STRIDE], lo[3], step[3];
     int i, j, k, m;
+    axes(lo, step);
     if (argc != 2) {
         fprintf(stderr, "usage: hulltable OUT.c\n");
         return 2;
@@ -42,7 +54,7 @@ int main(int argc, char **argv)
     for (k = 0; k < n[2]; k++)
         for (j = 0; j < n[1]; j++)
             for (i = 0; i < n[0]; i++) {
-                if (wisei_hulltable_node(h, lo[0] + i * step[0], lo[1] + j * step[1], lo[2] + k * step[2], q) != WISE_OK) {
+                if (wisei_hulltable_node(h, lo[0] + i * step[0], asin(lo[1] + j * step[1]), atan(lo[2] + k * step[2]), q) != WISE_OK) {
                     fprintf(stderr, "hulltable: the clip failed at node %d %d %d\n", i, j, k);
                     return 1;
                 }

@@ -12,7 +12,14 @@ typedef struct wisei_planing_surface {
     wise_vec3 keel[4];
     double beam;     /* m */
     double deadrise; /* rad */
+    /* fixed by wisei_planing_surface_finish, so that an evaluation does not recompute them */
+    wise_vec3 tangent;   /* unit keel direction of the first segment */
+    double seg[4];       /* keel segment lengths, seg[i] from keel[i - 1] to keel[i] */
+    double tan_deadrise, cos_deadrise;
 } wisei_planing_surface;
+
+/* Fills a planing surface's fixed derived values from its keel and deadrise. */
+void wisei_planing_surface_finish(wisei_planing_surface *p);
 
 struct wise_hull {
     size_t nvert, ntri;

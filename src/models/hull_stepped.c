@@ -52,6 +52,16 @@ static void add_t(mesh *m, int a, int b, int c, int surf)
 }
 
 /* A section: keel, starboard chine, starboard deck edge, port deck edge, port chine. */
+void wisei_planing_surface_finish(wisei_planing_surface *p)
+{
+    int i;
+    p->tangent = v3_scale(v3_sub(p->keel[1], p->keel[0]), 1.0 / v3_norm(v3_sub(p->keel[1], p->keel[0])));
+    p->seg[0] = 0.0;
+    for (i = 1; i < p->nkeel; i++) p->seg[i] = v3_norm(v3_sub(p->keel[i], p->keel[i - 1]));
+    p->tan_deadrise = tan(p->deadrise);
+    p->cos_deadrise = cos(p->deadrise);
+}
+
 static int add_section(mesh *m, double x, double zk, double half_beam, double deadrise, double zd)
 {
     double zc = zk - half_beam * tan(deadrise);
@@ -196,6 +206,8 @@ wise_status wise_hull_create_stepped(const wise_stepped_hull_def *user, wise_hul
     h->planing[1].keel[1] = v3(d->step_x, 0, za);
     h->planing[1].beam = d->beam;
     h->planing[1].deadrise = 0.0;
+    wisei_planing_surface_finish(&h->planing[0]);
+    wisei_planing_surface_finish(&h->planing[1]);
     *out = h;
     return WISE_OK;
 }

@@ -1,9 +1,12 @@
-/* The hull's hydrostatics from a table over (z, theta, phi); see hulltable.h. */
+/* The hull's hydrostatics from a table over (immersion, sin theta, tan phi); see hulltable.h. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include "hulltable.h"
 #include "core/internal.h"
 #include "core/vec.h"
+
+#define HERMITE_EVEN (WISEI_HT_SMOOTH & ~1) /* the Hermite quantities, rounded down to pairs */
 
 /* The CG's depth at which the hull's lowest vertex touches the water, in an attitude whose body
  * "down" (NED z in body axes) is the third column of C. */
@@ -74,25 +77,83 @@ wise_status wisei_hulltable_node(const wise_hull *h, double u, double theta, dou
     return WISE_OK;
 }
 
-int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, double z, const wise_mat3 *C,
-                             wisei_hydro_geom *g)
+/* The largest of dz = d . v over the candidates alone, where an attitude inside the table's
+ * ranges makes one of them the lowest (wisei_hulltable_candidates); the same value z_touch's
+ * loop over all vertices finds. */
+static double z_touch_of(const wise_hull *h, const wisei_hulltable_touch *tc, double d0, double d1, double d2)
 {
-    double s = -C->m[0][2], theta, phi, f[3], q[WISEI_HT_NQ], cp, sp, hd, h2;
+    double low = -INFINITY;
+    int i;
+    for (i = 0; i < tc->n; i++) {
+        const double *v = h->v + 3 * tc->vertex[i];
+        double dz = d0 * v[0] + d1 * v[1] + d2 * v[2];
+        if (dz > low) low = dz;
+    }
+    return -low;
+}
+
+int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, wisei_hulltable_touch *out)
+{
+    /* Over a grid of attitudes delta apart in pitch and roll, keep every vertex within a margin
+     * of the lowest. Any attitude in the ranges lies within delta/2 in each angle of a node,
+     * where its direction d = (-sin theta, cos theta sin phi, cos theta cos phi) differs from the
+     * node's by at most delta (|dd/dtheta| = 1, |dd/dphi| <= 1), so each vertex's dz by at most
+     * vmax delta; the lowest vertex there is then within 2 vmax delta of the node's lowest. */
+    const double delta = 0.1 * WISEI_DEG;
+    const double th0 = asin(t->lo[1]), th1 = asin(t->lo[1] + (t->n[1] - 1) * t->step[1]);
+    const double ph0 = atan(t->lo[2]), ph1 = atan(t->lo[2] + (t->n[2] - 1) * t->step[2]);
+    double vmax = 0.0, margin;
+    unsigned char *keep;
+    size_t i;
+    int nt, np, j, k, n = 0;
+    out->n = 0;
+    out->vertex = NULL;
+    if (!(keep = (unsigned char *)calloc(h->nvert ? h->nvert : 1, 1))) return 0;
+    for (i = 0; i < h->nvert; i++) vmax = fmax(vmax, sqrt(h->v[3 * i] * h->v[3 * i] + h->v[3 * i + 1] * h->v[3 * i + 1] +
+                                                          h->v[3 * i + 2] * h->v[3 * i + 2]));
+    margin = 2.0 * vmax * delta * (1.0 + 1e-9) + 1e-12;
+    nt = (int)ceil((th1 - th0) / delta) + 1;
+    np = (int)ceil((ph1 - ph0) / delta) + 1;
+    for (j = 0; j < nt; j++)
+        for (k = 0; k < np; k++) {
+            double th = fmin(th0 + j * delta, th1), ph = fmin(ph0 + k * delta, ph1);
+            double d0 = -sin(th), d1 = cos(th) * sin(ph), d2 = cos(th) * cos(ph), low = -z_touch(h, d0, d1, d2);
+            for (i = 0; i < h->nvert; i++) {
+                const double *v = h->v + 3 * i;
+                if (d0 * v[0] + d1 * v[1] + d2 * v[2] >= low - margin) keep[i] = 1;
+            }
+        }
+    for (i = 0; i < h->nvert; i++) n += keep[i];
+    if (!(out->vertex = (int *)malloc((size_t)(n ? n : 1) * sizeof *out->vertex))) {
+        free(keep);
+        return 0;
+    }
+    for (i = 0; i < h->nvert; i++)
+        if (keep[i]) out->vertex[out->n++] = (int)i;
+    free(keep);
+    return 1;
+}
+
+int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, const wisei_hulltable_touch *tc,
+                             double z, const wise_mat3 *C, wisei_hydro_geom *g)
+{
+    double f[3], q[WISEI_HT_NQ], cp, sp, hd, h2, x[3];
     double w0, w1, w2, w3; /* Hermite weights along z */
-    int i[3], a, b, k;
-    if (!(fabs(s) < 1.0)) return 0;
-    theta = asin(s);
-    phi = atan2(C->m[1][2], C->m[2][2]);
+    int i[3], a, b, k, inside;
+    /* the attitude's axes without a transcendental: sin theta = -C02, tan phi = C12 / C22 */
+    if (!(C->m[2][2] > 0.0)) return 0;
+    x[1] = -C->m[0][2];
+    x[2] = C->m[1][2] / C->m[2][2];
+    inside = x[1] >= t->lo[1] && x[1] <= t->lo[1] + (t->n[1] - 1) * t->step[1] && x[2] >= t->lo[2] &&
+             x[2] <= t->lo[2] + (t->n[2] - 1) * t->step[2];
     {
-        const double sd = z - z_touch(hull, C->m[0][2], C->m[1][2], C->m[2][2]);
-        double x[3];
+        const double sd = z - (inside && tc ? z_touch_of(hull, tc, C->m[0][2], C->m[1][2], C->m[2][2])
+                                            : z_touch(hull, C->m[0][2], C->m[1][2], C->m[2][2]));
         if (sd < 0.0) { /* above the water: dry, whatever the attitude */
             memset(g, 0, sizeof *g);
             return 1;
         }
         x[0] = sqrt(sd);
-        x[1] = theta;
-        x[2] = phi;
         for (a = 0; a < 3; a++) {
             double u = (x[a] - t->lo[a]) / t->step[a];
             if (!(u >= 0.0 && u <= (double)(t->n[a] - 1))) return 0;
@@ -106,18 +167,39 @@ int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, do
     w1 = -2.0 * h2 * f[0] + 3.0 * h2;         /* value at node i + 1 */
     w2 = (h2 * f[0] - 2.0 * h2 + f[0]) * t->step[0]; /* slope at i */
     w3 = (h2 * f[0] - h2) * t->step[0];       /* slope at i + 1 */
-    memset(q, 0, sizeof q);
-    for (a = 0; a < 2; a++)
-        for (b = 0; b < 2; b++) {
-            double wab = (a ? f[1] : 1.0 - f[1]) * (b ? f[2] : 1.0 - f[2]);
-            const double *p0 = t->data + (size_t)WISEI_HT_STRIDE *
-                                             ((size_t)i[0] + (size_t)t->n[0] * ((size_t)(i[1] + a) + (size_t)t->n[1] * (size_t)(i[2] + b)));
-            const double *p1 = p0 + WISEI_HT_STRIDE;
-            if (wab == 0.0) continue;
-            for (k = 0; k < WISEI_HT_SMOOTH; k++)
-                q[k] += wab * (w0 * p0[k] + w1 * p1[k] + w2 * p0[WISEI_HT_NQ + k] + w3 * p1[WISEI_HT_NQ + k]);
-            for (; k < WISEI_HT_NQ; k++) q[k] += wab * ((1.0 - f[0]) * p0[k] + f[0] * p1[k]);
+    {
+        /* the corners in pitch and roll that weigh anything (one or two of them drop out where
+         * an angle falls on a node, as a level roll does), each with its four Hermite weights
+         * and two linear ones folded into the corner's */
+        const double *p[4];
+        double cw[4][6];
+        int nc = 0, j;
+        for (a = 0; a < 2; a++)
+            for (b = 0; b < 2; b++) {
+                double wab = (a ? f[1] : 1.0 - f[1]) * (b ? f[2] : 1.0 - f[2]);
+                if (wab == 0.0) continue;
+                p[nc] = t->data + (size_t)WISEI_HT_STRIDE *
+                                      ((size_t)i[0] + (size_t)t->n[0] * ((size_t)(i[1] + a) + (size_t)t->n[1] * (size_t)(i[2] + b)));
+                cw[nc][0] = wab * w0;
+                cw[nc][1] = wab * w1;
+                cw[nc][2] = wab * w2;
+                cw[nc][3] = wab * w3;
+                cw[nc][4] = wab * (1.0 - f[0]);
+                cw[nc][5] = wab * f[0];
+                nc++;
+            }
+        /* corner by corner, each quantity on its own: loops of a fixed, even length, which the
+         * compiler turns into vector operations at -O2 */
+        memset(q, 0, sizeof q);
+        for (j = 0; j < nc; j++) {
+            const double *p0 = p[j], *p1 = p[j] + WISEI_HT_STRIDE, *c = cw[j];
+            for (k = 0; k < HERMITE_EVEN; k++)
+                q[k] += c[0] * p0[k] + c[1] * p1[k] + c[2] * p0[WISEI_HT_NQ + k] + c[3] * p1[WISEI_HT_NQ + k];
+            for (; k < WISEI_HT_SMOOTH; k++)
+                q[k] += c[0] * p0[k] + c[1] * p1[k] + c[2] * p0[WISEI_HT_NQ + k] + c[3] * p1[WISEI_HT_NQ + k];
+            for (; k < WISEI_HT_NQ; k++) q[k] += c[4] * p0[k] + c[5] * p1[k];
         }
+    }
     if (q[WISEI_HT_V] <= 0.0) {
         memset(g, 0, sizeof *g);
         return 1;
@@ -126,7 +208,7 @@ int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, do
     g->cb = v3(q[WISEI_HT_MX] / q[WISEI_HT_V], q[WISEI_HT_MY] / q[WISEI_HT_V], q[WISEI_HT_MZ] / q[WISEI_HT_V]);
     /* the waterplane's moments from the heading frame into the horizon frame (X north, Y east):
      * a first moment turns as a vector, the second as a tensor */
-    hd = hypot(C->m[0][0], C->m[0][1]);
+    hd = sqrt(C->m[0][0] * C->m[0][0] + C->m[0][1] * C->m[0][1]); /* entries of a DCM: no overflow */
     cp = hd > 0.0 ? C->m[0][0] / hd : 1.0;
     sp = hd > 0.0 ? C->m[0][1] / hd : 0.0;
     g->wp_a = fmax(0.0, q[WISEI_HT_WPA]);

@@ -50,6 +50,12 @@ double wisei_sottorf(double trim)
     return ((-0.0002 * t + 0.0021) * t - 0.01) * t + 1.0;
 }
 
+double wisei_planing_trim(const wisei_planing_state *s, const wise_mat3 *dcm)
+{
+    wise_vec3 tn = m3_tmul(dcm, s->tangent);
+    return asin(fmax(-1.0, fmin(1.0, -tn.z)));
+}
+
 static void add_at(wise_wrench *w, wise_vec3 r, wise_vec3 f)
 {
     w->force = v3_add(w->force, f);
@@ -101,13 +107,10 @@ static void friction(const wise_hydro_def *d, const wise_condition *c, const wis
     if (!(g->wet_area > 0.0) || !(g->wet_length > 0.0)) return;
     for (i = 0; i < 2; i++) {
         const wisei_planing_state *p = &g->planing[i];
-        if (p->present) area += p->lambda * p->beam * p->beam / cos(p->deadrise);
+        if (p->present) area += p->lambda * p->beam * p->beam / p->cos_deadrise;
     }
     area = fmax(area, g->wet_area);
-    if (fore->present) {
-        wise_vec3 tn = m3_tmul(&c->dcm, fore->tangent);
-        trim = asin(fmax(-1.0, fmin(1.0, -tn.z)));
-    }
+    if (fore->present) trim = fore->trim;
     ratio = wisei_sottorf(trim);
     u = ratio * vb.x;
     re = fabs(u) * g->wet_length / d->viscosity;
@@ -185,7 +188,7 @@ static double smoothstep(double x, double a, double b)
 static void planing(const wise_hydro_def *d, const wise_condition *c, const wisei_planing_state *s, wise_wrench *w)
 {
     wise_vec3 n_out, r, v;
-    double vt, vn, V, tau, cv, fade, tdeg, cl0d, cl0, clb, lift;
+    double vt, vn, V, tau, cos_tau, cv, fade, tdeg, cl0d, cl0, clb, lift;
     if (!s->present || !(s->lambda > 0.0)) return;
     n_out = v3_cross(s->tangent, v3(0, 1, 0));
     r = v3_add(s->te, v3_scale(s->tangent, 0.75 * s->lambda * s->beam));
@@ -193,8 +196,14 @@ static void planing(const wise_hydro_def *d, const wise_condition *c, const wise
     vt = v3_dot(v, s->tangent);
     vn = v3_dot(v, n_out);
     if (!(vt > 0.0) || !(vn > 0.0)) return; /* no forward flow, or flow leaving the bottom */
-    V = hypot(vt, vn);
-    tau = fmin(atan2(vn, vt), MAX_TRIM);
+    V = sqrt(vt * vt + vn * vn); /* speeds of water flows: no overflow for hypot to guard */
+    tau = atan2(vn, vt);
+    if (tau < MAX_TRIM) {
+        cos_tau = vt / V;
+    } else {
+        tau = MAX_TRIM;
+        cos_tau = cos(MAX_TRIM);
+    }
     cv = V / sqrt(c->g * s->beam);
     fade = smoothstep(cv, d->planing_cv_start, d->planing_cv_full);
     if (fade == 0.0) return;
@@ -209,7 +218,7 @@ static void planing(const wise_hydro_def *d, const wise_condition *c, const wise
     if (!(cl0 > 0.0)) return; /* trim or lambda too small to count (underflow) */
     clb = fmax(0.0, wisei_savitsky_clbeta(cl0, s->deadrise * DEG_PER_RAD));
     lift = 0.5 * d->water_density * V * V * s->beam * s->beam * clb * (cl0d / cl0) * fade;
-    add_at(w, r, v3_scale(n_out, -lift / cos(tau)));
+    add_at(w, r, v3_scale(n_out, -lift / cos_tau));
 }
 
 void wisei_hydro_forces(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g,

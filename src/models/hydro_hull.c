@@ -16,6 +16,7 @@ typedef struct hull_ctx {
     int own;
     wise_hydro_def def;
     const wisei_hulltable *table; /* NULL: the exact clip always */
+    wisei_hulltable_touch touch;  /* the hull's vertices that can touch first, within the table */
     wisei_wavetable *waves;       /* the wave-making integral, when def.wave_making */
 } hull_ctx;
 
@@ -23,33 +24,33 @@ typedef struct hull_ctx {
  * tan(tau)) (eq. B-7 with Savitsky's eq. 3 for the keel-chine difference). */
 static void planing_state(const wisei_planing_surface *p, const wise_condition *c, wisei_planing_state *s)
 {
-    double lk = 0.0, prev, tau;
-    wise_vec3 tn;
+    double lk = 0.0, prev, tau, st;
     int i;
     s->present = p->present;
     s->lambda = 0.0;
     if (!p->present) return;
     s->te = p->keel[0];
-    s->tangent = v3_scale(v3_sub(p->keel[1], p->keel[0]), 1.0 / v3_norm(v3_sub(p->keel[1], p->keel[0])));
+    s->tangent = p->tangent;
     s->beam = p->beam;
     s->deadrise = p->deadrise;
+    s->cos_deadrise = p->cos_deadrise;
+    st = fmax(-1.0, fmin(1.0, -m3_tmul(&c->dcm, s->tangent).z)); /* sin tau (wisei_planing_trim) */
+    s->trim = tau = asin(st);
     prev = m3_tmul(&c->dcm, p->keel[0]).z + c->pos_ned.z;
     if (!(prev > 0.0)) return; /* the trailing edge is dry */
     for (i = 1; i < p->nkeel; i++) {
         double d = m3_tmul(&c->dcm, p->keel[i]).z + c->pos_ned.z;
-        double seg = v3_norm(v3_sub(p->keel[i], p->keel[i - 1]));
         if (d > 0.0) {
-            lk += seg;
+            lk += p->seg[i];
             prev = d;
             continue;
         }
-        lk += seg * prev / (prev - d);
+        lk += p->seg[i] * prev / (prev - d);
         break;
     }
-    tn = m3_tmul(&c->dcm, s->tangent);
-    tau = asin(fmax(-1.0, fmin(1.0, -tn.z)));
     if (p->deadrise == 0.0) s->lambda = lk / p->beam;
-    else if (tau > 0.0) s->lambda = fmax(0.0, lk / p->beam - tan(p->deadrise) / (2.0 * WISEI_PI * tan(tau)));
+    else if (tau > 0.0) /* tan(tau) from sin(tau), tau being below 90 deg */
+        s->lambda = fmax(0.0, lk / p->beam - p->tan_deadrise * sqrt(1.0 - st * st) / (2.0 * WISEI_PI * st));
 }
 
 static void finish_geometry(const wise_hull *h, const wise_condition *c, wisei_hydro_geom *g);
@@ -108,7 +109,7 @@ static wise_status hull_eval(void *ctx, const wise_condition *cond, wise_wrench 
         memset(out, 0, sizeof *out);
         return WISE_OK;
     }
-    if (h->table && wisei_hulltable_geometry(h->table, h->hull, c->pos_ned.z, &c->dcm, &g)) {
+    if (h->table && wisei_hulltable_geometry(h->table, h->hull, &h->touch, c->pos_ned.z, &c->dcm, &g)) {
         finish_geometry(h->hull, c, &g);
     } else if ((st = wisei_hull_geometry(h->hull, c, &g)) != WISE_OK) {
         return st;
@@ -130,6 +131,7 @@ static void hull_release(void *ctx)
     if (!h) return;
     if (h->own) wise_hull_destroy((wise_hull *)h->hull);
     wisei_wavetable_destroy(h->waves);
+    free(h->touch.vertex);
     free(h);
 }
 
@@ -157,8 +159,12 @@ wise_status wisei_model_hydro_hull_table(const wise_hull *hull, int take_hull, c
     h->def = d;
     h->table = table;
     h->waves = NULL;
-    if (d.wave_making && !(h->waves = wisei_wavetable_create())) {
+    h->touch.n = 0;
+    h->touch.vertex = NULL;
+    if ((d.wave_making && !(h->waves = wisei_wavetable_create())) ||
+        (table && !wisei_hulltable_candidates(table, hull, &h->touch))) {
         if (take_hull) wise_hull_destroy((wise_hull *)hull);
+        wisei_wavetable_destroy(h->waves);
         free(h);
         return WISE_E_NOMEM;
     }

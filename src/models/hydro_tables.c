@@ -94,6 +94,8 @@ static wise_status tables_eval(void *ctx, const wise_condition *cond, wise_wrenc
     g.planing[1] = t->planing[1];
     g.planing[0].lambda = fmax(0.0, v[LF]);
     g.planing[1].lambda = fmax(0.0, v[LA]);
+    g.planing[0].trim = wisei_planing_trim(&g.planing[0], &c->dcm);
+    g.planing[1].trim = wisei_planing_trim(&g.planing[1], &c->dcm);
     wisei_hydro_forces(&t->def, c, &g, out);
     if (am) wisei_hydro_added_mass(&t->def, c, &g, am, out);
     if (t->floats) {
@@ -150,6 +152,7 @@ wise_status wisei_wise8_hydro_tables(const wise_hydro_def *def, wise_model *out)
         t->planing[i].tangent.z = d.z / n;
         t->planing[i].beam = p->beam;
         t->planing[i].deadrise = p->deadrise;
+        t->planing[i].cos_deadrise = cos(p->deadrise);
     }
     wise_hull_destroy(hull);
     t->def = water;

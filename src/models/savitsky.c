@@ -26,27 +26,30 @@ double wisei_schoenherr(double re)
     return 1.0 / (s * s);
 }
 
-/* Schoenherr's line as s = 1/sqrt(Cf) against L = log10(Re): a Chebyshev series of degree 12 on
- * L from 3 to 10 (Re 1e3 to 1e10), fitted to the Newton solution above at 200 Chebyshev nodes;
- * its error is below 2e-9 relative in Cf over the range (tests/test_savitsky.c samples it). */
-static const double schoenherr_cheb[13] = {
-    17.15630577579267, 11.693725924882411, 0.4245652131088683, -0.0756151114517225,
-    0.013342000713612556, -0.0021556566333774886, 0.00028284887926286465, -1.735816006522839e-05,
-    -5.833874007521447e-06, 3.109805170353752e-06, -9.599587770026116e-07, 2.320290146684554e-07,
-    -4.5090378364420696e-08};
+/* Schoenherr's line as s = 1/sqrt(Cf) against L = log10(Re): a polynomial of degree 12 in
+ * x = (2 L - 13) / 7 on L from 3 to 10 (Re 1e3 to 1e10). It is the Chebyshev series fitted to
+ * the Newton solution above at 200 Chebyshev nodes, turned into powers of x (exactly, then
+ * rounded) so that Estrin's scheme can evaluate it in four dependent steps, not twelve; the two
+ * forms agree to 1.4e-15, and the error is below 2e-9 relative in Cf over the range
+ * (tests/test_savitsky.c samples it). */
+static const double schoenherr_poly[13] = {
+    16.744794795512544, 11.90993991911852, 0.7476276328722005, -0.26064150034020844,
+    0.09257194725605444, -0.031488816119212955, 0.009631085968152318, -0.002248776316992008,
+    0.00017034666634572183, 0.00014271641830419015, -0.00021446360915433637, 0.00023759771102049832,
+    -9.234509489033358e-05};
 
 double wisei_schoenherr_fast(double re)
 {
-    double x, b0 = 0.0, b1 = 0.0, b2, s;
-    int k;
+    const double *a = schoenherr_poly;
+    double x, x2, x4, q0, q1, q2, s;
     if (!(re >= 1e3 && re <= 1e10)) return wisei_schoenherr(re);
     x = (2.0 * log10(re) - 13.0) / 7.0; /* L in [3, 10] onto [-1, 1] */
-    for (k = 12; k >= 1; k--) { /* Clenshaw */
-        b2 = b1;
-        b1 = b0;
-        b0 = 2.0 * x * b1 - b2 + schoenherr_cheb[k];
-    }
-    s = x * b0 - b1 + schoenherr_cheb[0];
+    x2 = x * x;
+    x4 = x2 * x2;
+    q0 = (a[0] + a[1] * x) + (a[2] + a[3] * x) * x2;
+    q1 = (a[4] + a[5] * x) + (a[6] + a[7] * x) * x2;
+    q2 = (a[8] + a[9] * x) + (a[10] + a[11] * x) * x2;
+    s = (q0 + q1 * x4) + (q2 + a[12] * x4) * (x4 * x4);
     return 1.0 / (s * s);
 }
 
@@ -70,6 +73,7 @@ double wisei_savitsky_cl0(double tau_deg, double lambda, double cv)
 
 double wisei_savitsky_clbeta(double cl0, double beta_deg)
 {
+    if (beta_deg == 0.0 && isfinite(cl0)) return cl0; /* a flat bottom: no power to take */
     return cl0 - 0.0065 * beta_deg * pow(cl0, 0.6);
 }
 
