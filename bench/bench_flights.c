@@ -16,6 +16,14 @@ static wise_scenario *on_table(const char *name)
     return wise_scenario_parse_set(text, strlen(text), name, set, 1, &s, NULL) == WISE_OK ? s : NULL;
 }
 
+/* The shipped take-off with keys changed (NULL if it does not parse). */
+static wise_scenario *takeoff_with(const char **set, size_t n)
+{
+    const char *text = wise_scenario_builtin_text("takeoff");
+    wise_scenario *s = NULL;
+    return wise_scenario_parse_set(text, strlen(text), "takeoff", set, n, &s, NULL) == WISE_OK ? s : NULL;
+}
+
 static void fly(const char *label, const wise_scenario *s)
 {
     wise_scenario_info info = wise_scenario_info_default();
@@ -30,8 +38,12 @@ static void fly(const char *label, const wise_scenario *s)
         if (t1 - t0 < best) best = t1 - t0;
         t_end = sum.t_end;
     }
-    printf("%-28s %-4s dt %-7g %7.1f s of flight in %7.4f s wall: real time x %7.0f\n", label,
-           info.integrator == WISE_INTEGRATOR_RK4 ? "rk4" : "rk45", info.dt, t_end, best, t_end / best);
+    if (info.integrator == WISE_INTEGRATOR_RK4)
+        printf("%-32s rk4  dt %-7g %7.1f s of flight in %7.4f s wall: real time x %7.0f\n", label, info.dt, t_end,
+               best, t_end / best);
+    else
+        printf("%-32s rk45 rtol %-5g %7.1f s of flight in %7.4f s wall: real time x %7.0f\n", label, info.rtol,
+               t_end, best, t_end / best);
 }
 
 int main(void)
@@ -52,6 +64,19 @@ int main(void)
         snprintf(label, sizeof label, "%s, hull-table", name);
         fly(label, s);
         wise_scenario_destroy(s);
+    }
+    {
+        /* RK45 at the loosest tolerance whose summary stays within tools/step_study.py's
+         * tolerances of the take-off at dt 1e-4 (checked there: 1e-5 passes on either hull
+         * model, 1e-4 does not) */
+        const char *exact[2] = {"run.integrator=rk45", "run.rtol=1e-5"},
+                   *table[3] = {"run.integrator=rk45", "run.rtol=1e-5", "craft.hydro=hull-table"};
+        wise_scenario *a = takeoff_with(exact, 2), *b = takeoff_with(table, 3);
+        if (!a || !b) return 1;
+        fly("takeoff", a);
+        fly("takeoff, hull-table", b);
+        wise_scenario_destroy(a);
+        wise_scenario_destroy(b);
     }
     return 0;
 }

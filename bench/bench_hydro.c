@@ -16,7 +16,6 @@
 static wise_condition cond;
 static wise_model models[3];
 static wise_hull *hull;
-static wisei_hulltable_touch touch;
 
 static void one(int k)
 {
@@ -24,7 +23,7 @@ static void one(int k)
     wisei_hydro_geom g;
     if (k < 3) models[k].wrench(models[k].ctx, &cond, &w);
     else if (k == 3) wisei_hull_geometry(hull, &cond, &g);
-    else wisei_hulltable_geometry(&wisei_wise8_hulltable, hull, &touch, cond.pos_ned.z, &cond.dcm, &g);
+    else wisei_hulltable_geometry(&wisei_wise8_hulltable, hull, cond.pos_ned.z, &cond.dcm, &g);
 }
 
 int main(void)
@@ -36,7 +35,6 @@ int main(void)
     wise_wise8_craft_def(&d);
     for (k = 0; k < 3; k++) wise_wise8_hydro(kinds[k], NULL, &models[k]);
     wise_wise8_hull(&hull);
-    wisei_hulltable_candidates(&wisei_wise8_hulltable, hull, &touch);
     cond = wise_condition_default();
     wise_condition_set_attitude(&cond, (wise_euler){0.02, 0.01, 0.3});
     wise_condition_set_air(&cond, 15.0, 0.01, 0.0);
@@ -59,7 +57,6 @@ int main(void)
            ns[1] / ns[2]);
     printf("%-40s %8.0f ns\n", "  its immersion alone: the mesh's clip", ns[3]);
     printf("%-40s %8.0f ns  %.2f x cheaper\n", "  its immersion alone: the table", ns[4], ns[3] / ns[4]);
-    free(touch.vertex);
     wise_hull_destroy(hull);
     for (k = 0; k < 3; k++) wise_model_release(&models[k]);
     return 0;

@@ -8,6 +8,8 @@
  * before it lifts off is that sensitive (1 kg more mass, 0.03 %, moves its height at 31 s by
  * 7 cm), so the table stays an option and the exact clip the default. */
 #include "testutil.h"
+#include "models/hull.h"
+#include "models/hulltable.h"
 
 /* the table's nodes (tools/hulltable.c): u = sqrt(immersion), sin(pitch) from -5 to 8 deg,
  * tan(roll) from -3 to 3 deg, evenly spaced */
@@ -50,24 +52,28 @@ static double norm3(wise_vec3 a, wise_vec3 b)
 }
 
 /* The CG's depth at which the WiSE-8 hull's lowest vertex touches the water, at pitch and roll. */
+static double touch_v[3 * 256];
+static size_t touch_nv;
+
 static double touch_depth(double theta, double phi)
 {
-    static double v[3 * 256];
-    static size_t nv;
+    double *v = touch_v;
+    size_t nv;
     double low = -1e300;
     wise_mat3 C;
     wise_euler e = {phi, theta, 0.0};
     size_t i;
-    if (!nv) {
+    if (!touch_nv) {
         wise_hull *h;
         size_t nt;
         static int tri[3 * 512];
         assert_ok(wise_wise8_hull(&h));
-        assert_ok(wise_hull_mesh_size(h, &nv, &nt));
-        assert_true(nv <= 256 && nt <= 512);
-        assert_ok(wise_hull_get_mesh(h, v, nv, tri, NULL, nt));
+        assert_ok(wise_hull_mesh_size(h, &touch_nv, &nt));
+        assert_true(touch_nv <= 256 && nt <= 512);
+        assert_ok(wise_hull_get_mesh(h, v, touch_nv, tri, NULL, nt));
         wise_hull_destroy(h);
     }
+    nv = touch_nv;
     assert_ok(wise_dcm_from_euler(e, &C));
     for (i = 0; i < nv; i++) {
         double d = C.m[0][2] * v[3 * i] + C.m[1][2] * v[3 * i + 1] + C.m[2][2] * v[3 * i + 2];
@@ -116,6 +122,42 @@ static void test_table_against_the_exact_clip(void **state)
     assert_true(hs_m < REST_MOMENT_BOUND);
     wise_model_release(&table);
     wise_model_release(&exact);
+}
+
+/* The table's touch candidates (the few vertices that can be lowest within its attitudes) give
+ * the touch depth every vertex gives, bit for bit, over a sweep of attitudes 0.01 deg apart in
+ * pitch, on and between the roll nodes, up to the ranges' ends; a candidate left out would show
+ * as a deeper touch. */
+static void test_touch_candidates(void **state)
+{
+    const wisei_hulltable *t = &wisei_wise8_hulltable;
+    const double th0 = asin(t->lo[1]), th1 = asin(t->lo[1] + (t->n[1] - 1) * t->step[1]);
+    const double ph0 = atan(t->lo[2]), ph1 = atan(t->lo[2] + (t->n[2] - 1) * t->step[2]);
+    int j, k, i, differ = 0, nt = (int)((th1 - th0) / (0.01 * TEST_DEG)) + 1, np = 25;
+    (void)state;
+    assert_true(t->touch.n > 0 && t->touch.n < 41);
+    for (j = 0; j <= nt; j++)
+        for (k = 0; k <= np; k++) {
+            double th = fmin(th1, th0 + j * 0.01 * TEST_DEG), ph = ph0 + (ph1 - ph0) * k / np;
+            double d0, d1, d2, all = -1e300, some = -1e300;
+            wise_mat3 C;
+            wise_euler e = {ph, th, 0.0};
+            assert_ok(wise_dcm_from_euler(e, &C));
+            d0 = C.m[0][2]; /* NED down in body axes, as the model reads it */
+            d1 = C.m[1][2];
+            d2 = C.m[2][2];
+            (void)touch_depth(th, ph); /* loads the mesh */
+            for (i = 0; i < (int)touch_nv; i++)
+                all = fmax(all, d0 * touch_v[3 * i] + d1 * touch_v[3 * i + 1] + d2 * touch_v[3 * i + 2]);
+            for (i = 0; i < t->touch.n; i++) {
+                const double *v = touch_v + 3 * t->touch.vertex[i];
+                some = fmax(some, d0 * v[0] + d1 * v[1] + d2 * v[2]);
+            }
+            if (all != some) differ++;
+        }
+    print_message("touch candidates: %d of the hull's vertices; %d attitudes of %d differ\n", t->touch.n, differ,
+                  (nt + 1) * (np + 1));
+    assert_int_equal(differ, 0);
 }
 
 /* Outside the table the model is the exact clip. */
@@ -170,6 +212,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_table_against_the_exact_clip),
+        cmocka_unit_test(test_touch_candidates),
         cmocka_unit_test(test_outside_the_table_is_exact),
         cmocka_unit_test(test_takeoff_on_either),
     };

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <wise/wise.h>
+#include "models/hull.h"
 #include "models/hulltable.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -61,8 +62,24 @@ int main(int argc, char **argv)
                 for (m = 0; m < WISEI_HT_STRIDE; m++) fprintf(f, "%.17g,", q[m]);
                 fputc('\n', f);
             }
-    fprintf(f, "};\n\nconst wisei_hulltable wisei_wise8_hulltable = {{%d, %d, %d}, {%.17g, %.17g, %.17g}, "
-               "{%.17g, %.17g, %.17g}, data};\n", n[0], n[1], n[2], lo[0], lo[1], lo[2], step[0], step[1], step[2]);
+    {
+        /* the vertices that can touch first within the table's attitudes, for this hull */
+        wisei_hulltable t;
+        int *touch = (int *)malloc(h->nvert * sizeof *touch), nt;
+        if (!touch) return 1;
+        for (m = 0; m < 3; m++) {
+            t.n[m] = n[m];
+            t.lo[m] = lo[m];
+            t.step[m] = step[m];
+        }
+        nt = wisei_hulltable_candidates(&t, h, touch);
+        fprintf(f, "};\n\nstatic const int touch[] = {");
+        for (m = 0; m < nt; m++) fprintf(f, "%s%d", m ? ", " : "", touch[m]);
+        fprintf(f, "};\n\nconst wisei_hulltable wisei_wise8_hulltable = {{%d, %d, %d}, {%.17g, %.17g, %.17g}, "
+                   "{%.17g, %.17g, %.17g}, data, {%d, touch}};\n", n[0], n[1], n[2], lo[0], lo[1], lo[2], step[0],
+                step[1], step[2], nt);
+        free(touch);
+    }
     if (fclose(f) != 0) return 1;
     wise_hull_destroy(h);
     return 0;

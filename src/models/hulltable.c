@@ -1,6 +1,5 @@
 /* The hull's hydrostatics from a table over (immersion, sin theta, tan phi); see hulltable.h. */
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 #include "hulltable.h"
 #include "core/internal.h"
@@ -92,7 +91,7 @@ static double z_touch_of(const wise_hull *h, const wisei_hulltable_touch *tc, do
     return -low;
 }
 
-int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, wisei_hulltable_touch *out)
+int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, int *vertex)
 {
     /* Over a grid of attitudes delta apart in pitch and roll, keep every vertex within a margin
      * of the lowest. Any attitude in the ranges lies within delta/2 in each angle of a node,
@@ -103,14 +102,13 @@ int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, wis
     const double th0 = asin(t->lo[1]), th1 = asin(t->lo[1] + (t->n[1] - 1) * t->step[1]);
     const double ph0 = atan(t->lo[2]), ph1 = atan(t->lo[2] + (t->n[2] - 1) * t->step[2]);
     double vmax = 0.0, margin;
-    unsigned char *keep;
     size_t i;
     int nt, np, j, k, n = 0;
-    out->n = 0;
-    out->vertex = NULL;
-    if (!(keep = (unsigned char *)calloc(h->nvert ? h->nvert : 1, 1))) return 0;
-    for (i = 0; i < h->nvert; i++) vmax = fmax(vmax, sqrt(h->v[3 * i] * h->v[3 * i] + h->v[3 * i + 1] * h->v[3 * i + 1] +
-                                                          h->v[3 * i + 2] * h->v[3 * i + 2]));
+    for (i = 0; i < h->nvert; i++) {
+        const double *v = h->v + 3 * i;
+        vmax = fmax(vmax, sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+        vertex[i] = 0;
+    }
     margin = 2.0 * vmax * delta * (1.0 + 1e-9) + 1e-12;
     nt = (int)ceil((th1 - th0) / delta) + 1;
     np = (int)ceil((ph1 - ph0) / delta) + 1;
@@ -120,22 +118,16 @@ int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, wis
             double d0 = -sin(th), d1 = cos(th) * sin(ph), d2 = cos(th) * cos(ph), low = -z_touch(h, d0, d1, d2);
             for (i = 0; i < h->nvert; i++) {
                 const double *v = h->v + 3 * i;
-                if (d0 * v[0] + d1 * v[1] + d2 * v[2] >= low - margin) keep[i] = 1;
+                if (d0 * v[0] + d1 * v[1] + d2 * v[2] >= low - margin) vertex[i] = 1;
             }
         }
-    for (i = 0; i < h->nvert; i++) n += keep[i];
-    if (!(out->vertex = (int *)malloc((size_t)(n ? n : 1) * sizeof *out->vertex))) {
-        free(keep);
-        return 0;
-    }
     for (i = 0; i < h->nvert; i++)
-        if (keep[i]) out->vertex[out->n++] = (int)i;
-    free(keep);
-    return 1;
+        if (vertex[i]) vertex[n++] = (int)i; /* n <= i: overwrites only flags already read */
+    return n;
 }
 
-int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, const wisei_hulltable_touch *tc,
-                             double z, const wise_mat3 *C, wisei_hydro_geom *g)
+int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, double z, const wise_mat3 *C,
+                             wisei_hydro_geom *g)
 {
     double f[3], q[WISEI_HT_NQ], cp, sp, hd, h2, x[3];
     double w0, w1, w2, w3; /* Hermite weights along z */
@@ -147,7 +139,7 @@ int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, co
     inside = x[1] >= t->lo[1] && x[1] <= t->lo[1] + (t->n[1] - 1) * t->step[1] && x[2] >= t->lo[2] &&
              x[2] <= t->lo[2] + (t->n[2] - 1) * t->step[2];
     {
-        const double sd = z - (inside && tc ? z_touch_of(hull, tc, C->m[0][2], C->m[1][2], C->m[2][2])
+        const double sd = z - (inside ? z_touch_of(hull, &t->touch, C->m[0][2], C->m[1][2], C->m[2][2])
                                             : z_touch(hull, C->m[0][2], C->m[1][2], C->m[2][2]));
         if (sd < 0.0) { /* above the water: dry, whatever the attitude */
             memset(g, 0, sizeof *g);

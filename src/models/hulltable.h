@@ -35,10 +35,18 @@ enum {
 /* Per node: the WISEI_HT_NQ values, then the WISEI_HT_SMOOTH derivatives along z. */
 #define WISEI_HT_STRIDE (WISEI_HT_NQ + WISEI_HT_SMOOTH)
 
+/* The hull's vertices that can be its lowest at some attitude within the table's pitch and roll
+ * ranges: the depth at which it touches needs only these there. */
+typedef struct wisei_hulltable_touch {
+    int n;
+    const int *vertex; /* n indices into the hull's vertices */
+} wisei_hulltable_touch;
+
 typedef struct wisei_hulltable {
     int n[3];            /* nodes along u = sqrt(s), sin theta, tan phi */
     double lo[3], step[3]; /* first node and spacing: sqrt(m), 1, 1 */
     const double *data;  /* n[0] * n[1] * n[2] nodes, z fastest, WISEI_HT_STRIDE each */
+    wisei_hulltable_touch touch; /* of the hull it was made from (wisei_hulltable_candidates) */
 } wisei_hulltable;
 
 /* The WiSE-8 hull's table, generated at build time by tools/hulltable. */
@@ -48,22 +56,16 @@ extern const wisei_hulltable wisei_wise8_hulltable;
  * generator tabulates. */
 wise_status wisei_hulltable_node(const wise_hull *h, double u, double theta, double phi, double *out);
 
-/* The hull's vertices that can be its lowest at some attitude within the table's pitch and roll
- * ranges: the depth at which it touches needs only these there. */
-typedef struct wisei_hulltable_touch {
-    int n;
-    int *vertex; /* n indices into the hull's vertices (malloc'd; the owner frees it) */
-} wisei_hulltable_touch;
-
-/* Finds the candidates for a hull and a table: 1, or 0 when out of memory. */
-int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, wisei_hulltable_touch *out);
+/* Finds the touch candidates of a hull for a table's ranges into vertex (room for every vertex
+ * of the hull); returns their number. */
+int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, int *vertex);
 
 /* The geometry from the table for the CG at depth z (NED, water at 0) and attitude dcm (C_bh):
  * 1 with g filled (planing surfaces and depth_max left to the caller), 0 when the attitude or
- * immersion is outside the table (the caller clips the mesh instead). tc: the hull's touch
- * candidates for this table, or NULL to search every vertex. */
-int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *h, const wisei_hulltable_touch *tc,
-                             double z, const wise_mat3 *dcm, wisei_hydro_geom *g);
+ * immersion is outside the table (the caller clips the mesh instead). h must be the hull the
+ * table was made from. */
+int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *h, double z, const wise_mat3 *dcm,
+                             wisei_hydro_geom *g);
 
 /* The hull model of wise_model_hydro_hull with the table for the geometry inside its ranges. */
 wise_status wisei_model_hydro_hull_table(const wise_hull *hull, int take_hull, const wise_hydro_def *def,

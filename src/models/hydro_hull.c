@@ -16,7 +16,6 @@ typedef struct hull_ctx {
     int own;
     wise_hydro_def def;
     const wisei_hulltable *table; /* NULL: the exact clip always */
-    wisei_hulltable_touch touch;  /* the hull's vertices that can touch first, within the table */
     wisei_wavetable *waves;       /* the wave-making integral, when def.wave_making */
 } hull_ctx;
 
@@ -109,7 +108,7 @@ static wise_status hull_eval(void *ctx, const wise_condition *cond, wise_wrench 
         memset(out, 0, sizeof *out);
         return WISE_OK;
     }
-    if (h->table && wisei_hulltable_geometry(h->table, h->hull, &h->touch, c->pos_ned.z, &c->dcm, &g)) {
+    if (h->table && wisei_hulltable_geometry(h->table, h->hull, c->pos_ned.z, &c->dcm, &g)) {
         finish_geometry(h->hull, c, &g);
     } else if ((st = wisei_hull_geometry(h->hull, c, &g)) != WISE_OK) {
         return st;
@@ -131,7 +130,6 @@ static void hull_release(void *ctx)
     if (!h) return;
     if (h->own) wise_hull_destroy((wise_hull *)h->hull);
     wisei_wavetable_destroy(h->waves);
-    free(h->touch.vertex);
     free(h);
 }
 
@@ -149,6 +147,11 @@ wise_status wisei_model_hydro_hull_table(const wise_hull *hull, int take_hull, c
     wise_status st = WISE_OK;
     if (!hull || !out) st = WISE_E_NULL;
     else if (def) st = wisei_hydro_def_take(def, &d);
+    if (st == WISE_OK && table) { /* the table's touch candidates must be this hull's vertices */
+        int i;
+        for (i = 0; i < table->touch.n; i++)
+            if (table->touch.vertex[i] < 0 || (size_t)table->touch.vertex[i] >= hull->nvert) st = WISE_E_ARGUMENT;
+    }
     if (st == WISE_OK && !(h = (hull_ctx *)malloc(sizeof *h))) st = WISE_E_NOMEM;
     if (st != WISE_OK) {
         if (take_hull) wise_hull_destroy((wise_hull *)hull);
@@ -159,12 +162,8 @@ wise_status wisei_model_hydro_hull_table(const wise_hull *hull, int take_hull, c
     h->def = d;
     h->table = table;
     h->waves = NULL;
-    h->touch.n = 0;
-    h->touch.vertex = NULL;
-    if ((d.wave_making && !(h->waves = wisei_wavetable_create())) ||
-        (table && !wisei_hulltable_candidates(table, hull, &h->touch))) {
+    if (d.wave_making && !(h->waves = wisei_wavetable_create())) {
         if (take_hull) wise_hull_destroy((wise_hull *)hull);
-        wisei_wavetable_destroy(h->waves);
         free(h);
         return WISE_E_NOMEM;
     }
