@@ -26,7 +26,8 @@
  * (at rest) within 600 N and 750 N m, the whole wrench at 12 m/s within 1.7 kN and 4.5 kN m.
  * The largest errors lie where the hull has just touched (the waterplane grows fastest, and the
  * heave damping, which goes with its square root, with it) and at the table's deepest, most
- * rolled corners; along the shipped take-off the two models differ by at most 48 N and 19 N m. */
+ * rolled corners; along the shipped take-off the two models differ by at most 22 N and 45 N m
+ * until 25 s, and by up to 1.3 kN where the hull leaves the water around 25.4 s. */
 #define FORCE_BOUND 1700.0
 #define MOMENT_BOUND 4500.0
 #define REST_FORCE_BOUND 600.0
