@@ -76,8 +76,8 @@ int main(int argc, char **argv)
         fprintf(f, "};\n\nstatic const int touch[] = {");
         for (m = 0; m < nt; m++) fprintf(f, "%s%d", m ? ", " : "", touch[m]);
         fprintf(f, "};\n\nconst wisei_hulltable wisei_wise8_hulltable = {{%d, %d, %d}, {%.17g, %.17g, %.17g}, "
-                   "{%.17g, %.17g, %.17g}, data, {%d, touch}};\n", n[0], n[1], n[2], lo[0], lo[1], lo[2], step[0],
-                step[1], step[2], nt);
+                   "{%.17g, %.17g, %.17g}, {%.17g, %.17g, %.17g}, data, {%d, touch}};\n", n[0], n[1], n[2], lo[0],
+                lo[1], lo[2], step[0], step[1], step[2], 1.0 / step[0], 1.0 / step[1], 1.0 / step[2], nt);
         free(touch);
     }
     if (fclose(f) != 0) return 1;

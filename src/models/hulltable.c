@@ -147,7 +147,7 @@ int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, do
         }
         x[0] = sqrt(sd);
         for (a = 0; a < 3; a++) {
-            double u = (x[a] - t->lo[a]) / t->step[a];
+            double u = (x[a] - t->lo[a]) * t->inv_step[a];
             if (!(u >= 0.0 && u <= (double)(t->n[a] - 1))) return 0;
             i[a] = (int)u;
             if (i[a] > t->n[a] - 2) i[a] = t->n[a] - 2;
@@ -197,12 +197,15 @@ int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, do
         return 1;
     }
     g->volume = q[WISEI_HT_V];
-    g->cb = v3(q[WISEI_HT_MX] / q[WISEI_HT_V], q[WISEI_HT_MY] / q[WISEI_HT_V], q[WISEI_HT_MZ] / q[WISEI_HT_V]);
+    {
+        const double rv = 1.0 / q[WISEI_HT_V];
+        g->cb = v3(q[WISEI_HT_MX] * rv, q[WISEI_HT_MY] * rv, q[WISEI_HT_MZ] * rv);
+    }
     /* the waterplane's moments from the heading frame into the horizon frame (X north, Y east):
      * a first moment turns as a vector, the second as a tensor */
     hd = sqrt(C->m[0][0] * C->m[0][0] + C->m[0][1] * C->m[0][1]); /* entries of a DCM: no overflow */
-    cp = hd > 0.0 ? C->m[0][0] / hd : 1.0;
-    sp = hd > 0.0 ? C->m[0][1] / hd : 0.0;
+    cp = hd > 0.0 ? C->m[0][0] * (1.0 / hd) : 1.0;
+    sp = hd > 0.0 ? C->m[0][1] * (1.0 / hd) : 0.0;
     g->wp_a = fmax(0.0, q[WISEI_HT_WPA]);
     g->wp_x = cp * q[WISEI_HT_WPX] - sp * q[WISEI_HT_WPY];
     g->wp_y = sp * q[WISEI_HT_WPX] + cp * q[WISEI_HT_WPY];

@@ -45,6 +45,7 @@ typedef struct wisei_hulltable_touch {
 typedef struct wisei_hulltable {
     int n[3];            /* nodes along u = sqrt(s), sin theta, tan phi */
     double lo[3], step[3]; /* first node and spacing: sqrt(m), 1, 1 */
+    double inv_step[3];    /* 1 / step */
     const double *data;  /* n[0] * n[1] * n[2] nodes, z fastest, WISEI_HT_STRIDE each */
     wisei_hulltable_touch touch; /* of the hull it was made from (wisei_hulltable_candidates) */
 } wisei_hulltable;

@@ -62,6 +62,22 @@ static void add_at(wise_wrench *w, wise_vec3 r, wise_vec3 f)
     w->moment = v3_add(w->moment, v3_cross(r, f));
 }
 
+/* add_at for a force along body x alone, or y alone: the cross product's nonzero terms only
+ * (the same sums: the terms left out are zeros) */
+static void add_x_at(wise_wrench *w, wise_vec3 r, double fx)
+{
+    w->force.x += fx;
+    w->moment.y += r.z * fx;
+    w->moment.z -= r.y * fx;
+}
+
+static void add_y_at(wise_wrench *w, wise_vec3 r, double fy)
+{
+    w->force.y += fy;
+    w->moment.x -= r.z * fy;
+    w->moment.z += r.x * fy;
+}
+
 /* eqs. 2-36 to 2-38: rho_w g V up through the centre of buoyancy */
 static void buoyancy(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g, wise_wrench *w)
 {
@@ -116,7 +132,7 @@ static void friction(const wise_hydro_def *d, const wise_condition *c, const wis
     re = fabs(u) * g->wet_length / d->viscosity;
     if (!(re > 0.0)) return;
     cf = wisei_schoenherr_fast(re) + d->roughness_cf;
-    add_at(w, g->cb, v3(-0.5 * d->water_density * cf * area * fabs(u) * u, 0, 0));
+    add_x_at(w, g->cb, -0.5 * d->water_density * cf * area * fabs(u) * u);
 }
 
 /* Cross-flow drag on the immersed lateral area (the mean draft, volume over waterplane area,
@@ -136,7 +152,7 @@ static void crossflow(const wise_hydro_def *d, const wise_condition *c, const wi
     for (i = 0; i < STRIPS; i++) {
         wise_vec3 r = v3(g->x_min + (i + 0.5) * len / STRIPS, 0.0, g->cb.z);
         double vy = v3_add(c->vel_body, v3_cross(c->rates_body, r)).y;
-        add_at(w, r, v3(0, -q * fabs(vy) * vy, 0));
+        add_y_at(w, r, -q * fabs(vy) * vy);
     }
 }
 
