@@ -1,7 +1,10 @@
 /* Run benchmark: the WiSE-8's take-off (35 s, RK4 at 1 ms) with the CSV recorder off and on at
- * 50 Hz, and with RK45. Prints steps per second and the recorder's cost; asserts nothing. */
+ * 50 Hz, and with RK45; then the turn flown 35 s and 350 s with the recorder on, to show that a
+ * run's cost is linear in its length. Prints steps per second, the recorder's cost and the cost
+ * per second of flight; asserts nothing. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include <wise/wise.h>
 #include "bench.h"
 
@@ -48,6 +51,30 @@ static double fly(int integrator, const char *csv, long *steps)
     return t1 - t0;
 }
 
+/* The shipped turn (the pilot holding a 600 m turn at 40 m/s and H 2 m: the same flight all
+ * along) flown for t_end s, its time history to CSV at 20 Hz: the best wall time of three. */
+static double turn(const char *t_end)
+{
+    const char *csv = "/tmp/wise-bench-long.csv", *text = wise_scenario_builtin_text("turn"), *set[1];
+    char key[32];
+    wise_scenario *sc = NULL;
+    double best = 1e300;
+    int k;
+    snprintf(key, sizeof key, "run.end=%s", t_end);
+    set[0] = key;
+    if (wise_scenario_parse_set(text, strlen(text), "turn", set, 1, &sc, NULL) != WISE_OK) return NAN;
+    for (k = 0; k < 3; k++) {
+        wise_summary sum = wise_summary_default();
+        double t0 = bench_now(), t1;
+        wise_scenario_run(sc, csv, 1, NULL, &sum);
+        t1 = bench_now();
+        remove(csv);
+        if (t1 - t0 < best) best = t1 - t0;
+    }
+    wise_scenario_destroy(sc);
+    return best;
+}
+
 int main(void)
 {
     long n0, n1, n2;
@@ -58,5 +85,11 @@ int main(void)
     printf("%-34s %12.0f RK4 steps/s  (%.3f s wall, the recorder costs %.1f %%)\n", "recorder on, CSV at 50 Hz", n1 / on, on,
            100.0 * (on - off) / off);
     printf("%-34s %12ld steps in %.3f s wall (real time x %.0f)\n", "RK45, rtol 1e-7", n2, rk45, 35.0 / rk45);
+    {
+        double a = turn("35"), b = turn("350");
+        printf("%-34s %12.2f us per second of flight (35 s)\n", "the turn, its pilot, CSV at 20 Hz", 1e6 * a / 35.0);
+        printf("%-34s %12.2f us per second of flight (350 s): %.2f x the 35 s run's (linear: 1)\n", "", 1e6 * b / 350.0,
+               (b / 350.0) / (a / 35.0));
+    }
     return 0;
 }
