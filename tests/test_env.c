@@ -4,6 +4,7 @@
  * variances and spectra within 10 % (the issue's), statistics of finite records otherwise, with
  * the record long enough that the sampling scatter is a fifth of the tolerance or less. */
 #include "testutil.h"
+#include "env/trig.h"
 
 #define PINNED_ETA 0.443755052960252 /* this library's, built with gcc 12 on x86-64 */
 
@@ -384,6 +385,35 @@ static void test_spreading(void **unused)
     wise_sea_release(&s);
 }
 
+/* The wave sum's sines by lanes are the scalar kernel's, exactly (a zero's sign aside), at
+ * every quadrant, on both sides of each quadrant's edge, for arguments up to 7.9e5 rad either way,
+ * and within 2e-16 of libm's near zero. */
+static void test_sincos_lanes(void **state)
+{
+    int i, l, differ = 0;
+    double worst = 0.0;
+    (void)state;
+    for (i = 0; i < 200000; i++) {
+        double x[WISEI_LANES], s[WISEI_LANES], c[WISEI_LANES];
+        for (l = 0; l < WISEI_LANES; l++) {
+            int k = i * WISEI_LANES + l;
+            x[l] = k % 2 ? (k - 400000) * 0.25 : (k - 400000) * 0.7853981633974483 * (1.0 + 1e-15 * (k % 7 - 3));
+            if (k % 5 == 0) x[l] *= 2.5; /* to 7.9e5 rad, inside the kernel's 1e6 */
+        }
+        wisei_sincos_lanes(x, s, c);
+        for (l = 0; l < WISEI_LANES; l++) {
+            double ss, cc;
+            wisei_sincos(x[l], &ss, &cc);
+            if (!(s[l] == ss && c[l] == cc)) differ++;
+            if (fabs(x[l]) < 10.0) worst = fmax(worst, fmax(fabs(s[l] - sin(x[l])), fabs(c[l] - cos(x[l]))));
+        }
+    }
+    print_message("sines by lanes: %d of 800000 differ from the scalar kernel; within %.3g of libm's below 10 rad\n",
+                  differ, worst);
+    assert_int_equal(differ, 0);
+    assert_true(worst < 2e-16);
+}
+
 /* A seed gives the same sea everywhere: the surface is pinned here to 1e-12 m (the sum uses no
  * libm function whose last bit may differ between systems but in setting the waves up), and a
  * different seed gives another sea. */
@@ -621,6 +651,7 @@ int main(void)
         cmocka_unit_test(test_pierson_moskowitz_spectrum),
         cmocka_unit_test(test_spectrum_moments),
         cmocka_unit_test(test_spreading),
+        cmocka_unit_test(test_sincos_lanes),
         cmocka_unit_test(test_reproducible),
         cmocka_unit_test(test_heave_in_waves),
         cmocka_unit_test(test_log_profile),

@@ -23,8 +23,14 @@ typedef struct wave {
     double aax, aay, aa; /* a omega^2 along k, and a omega^2: the acceleration's */
 } wave;
 
+/* The waves again as arrays, field by field, padded with waves of no amplitude to whole blocks
+ * of WISEI_LANES, for the sum's vectorised loop. */
+enum { F_KX, F_KY, F_OMEGA, F_PHASE, F_A, F_AKX, F_AKY, F_AUX, F_AUY, F_AW, F_AAX, F_AAY, F_AA, F_COUNT };
+
 typedef struct sea_ctx {
     int n;
+    int padded;   /* n rounded up to whole blocks */
+    double *soa;  /* F_COUNT arrays of padded values */
     wave w[];
 } sea_ctx;
 
@@ -184,39 +190,63 @@ static void finish(double eta, double ex, double ey, double u, double v, double 
     out->velocity.z = -w;
 }
 
-/* eta = sum a cos(th), th = k.x - w t + phase, at n points, up to MANY at a time per pass over
- * the waves (each wave's time phase once per pass): the slope and the surface velocity of linear
- * deep-water waves (the orbital velocity at z = 0: a w cos th along k, a w sin th up) and its
- * rate of change at the point (a w^2 sin th along k, -a w^2 cos th up). */
-#define MANY 8
+/* eta = sum a cos(th), th = k.x - w t + phase, at n points: the slope and the surface velocity
+ * of linear deep-water waves (the orbital velocity at z = 0: a w cos th along k, a w sin th up)
+ * and its rate of change at the point (a w^2 sin th along k, -a w^2 cos th up). WISEI_LANES
+ * waves at a time, each lane summing its own share, the lanes added in order at the end. */
 static wise_status sea_many(void *ctx, double t, int n, const double *x, const double *y, wise_water *out)
 {
     const sea_ctx *s = (const sea_ctx *)ctx;
-    int base;
-    for (base = 0; base < n; base += MANY) {
-        double eta[MANY], ex[MANY], ey[MANY], u[MANY], v[MANY], w[MANY], acc[MANY][3];
-        int m = n - base < MANY ? n - base : MANY, p, i;
-        for (p = 0; p < m; p++) eta[p] = ex[p] = ey[p] = u[p] = v[p] = w[p] = acc[p][0] = acc[p][1] = acc[p][2] = 0.0;
-        for (i = 0; i < s->n; i++) {
-            const wave *c = &s->w[i];
-            double c0 = c->phase - c->omega * t;
-            for (p = 0; p < m; p++) {
-                double sn, cs;
-                wisei_sincos((c->kx * x[base + p] + c->ky * y[base + p]) + c0, &sn, &cs);
-                eta[p] += c->a * cs;
-                ex[p] -= c->akx * sn;
-                ey[p] -= c->aky * sn;
-                u[p] += c->aux * cs;
-                v[p] += c->auy * cs;
-                w[p] += c->aw * sn;
-                acc[p][0] += c->aax * sn;
-                acc[p][1] += c->aay * sn;
-                acc[p][2] += c->aa * cs;
+    const int m = s->padded;
+    const double *f = s->soa;
+    const double *kx = f + F_KX * m, *ky = f + F_KY * m, *om = f + F_OMEGA * m, *ph = f + F_PHASE * m,
+                 *a = f + F_A * m, *akx = f + F_AKX * m, *aky = f + F_AKY * m, *aux = f + F_AUX * m,
+                 *auy = f + F_AUY * m, *aw = f + F_AW * m, *aax = f + F_AAX * m, *aay = f + F_AAY * m,
+                 *aa = f + F_AA * m;
+    int p, i, l, k;
+    for (p = 0; p < n; p++) {
+        double acc[9][WISEI_LANES], sum[9];
+        const double xp = x[p], yp = y[p];
+        memset(acc, 0, sizeof acc);
+        for (i = 0; i < m; i += WISEI_LANES) {
+            double th[WISEI_LANES], sn[WISEI_LANES], cs[WISEI_LANES];
+            for (l = 0; l < WISEI_LANES; l++) th[l] = (kx[i + l] * xp + ky[i + l] * yp) + (ph[i + l] - om[i + l] * t);
+            wisei_sincos_lanes(th, sn, cs);
+            for (l = 0; l < WISEI_LANES; l++) {
+                acc[0][l] += a[i + l] * cs[l];
+                acc[1][l] -= akx[i + l] * sn[l];
+                acc[2][l] -= aky[i + l] * sn[l];
+                acc[3][l] += aux[i + l] * cs[l];
+                acc[4][l] += auy[i + l] * cs[l];
+                acc[5][l] += aw[i + l] * sn[l];
+                acc[6][l] += aax[i + l] * sn[l];
+                acc[7][l] += aay[i + l] * sn[l];
+                acc[8][l] += aa[i + l] * cs[l];
             }
         }
-        for (p = 0; p < m; p++) finish(eta[p], ex[p], ey[p], u[p], v[p], w[p], acc[p], &out[base + p]);
+        for (k = 0; k < 9; k++) {
+            sum[k] = acc[k][0];
+            for (l = 1; l < WISEI_LANES; l++) sum[k] += acc[k][l];
+        }
+        finish(sum[0], sum[1], sum[2], sum[3], sum[4], sum[5], sum + 6, &out[p]);
     }
     return WISE_OK;
+}
+
+/* The waves' arrays (sea_many's) from the built waves; 0 when out of memory. */
+static int pack(sea_ctx *s)
+{
+    int i;
+    s->padded = (s->n + WISEI_LANES - 1) / WISEI_LANES * WISEI_LANES;
+    if (!(s->soa = (double *)calloc((size_t)F_COUNT * (size_t)s->padded, sizeof *s->soa))) return 0;
+    for (i = 0; i < s->n; i++) {
+        const wave *w = &s->w[i];
+        const double v[F_COUNT] = {w->kx, w->ky, w->omega, w->phase, w->a, w->akx, w->aky,
+                                   w->aux, w->auy, w->aw, w->aax, w->aay, w->aa};
+        int k;
+        for (k = 0; k < F_COUNT; k++) s->soa[(size_t)k * (size_t)s->padded + (size_t)i] = v[k];
+    }
+    return 1;
 }
 
 static wise_status sea_eval(void *ctx, double t, double x, double y, wise_water *out)
@@ -224,7 +254,11 @@ static wise_status sea_eval(void *ctx, double t, double x, double y, wise_water 
     return sea_many(ctx, t, 1, &x, &y, out);
 }
 
-static void sea_release(void *ctx) { free(ctx); }
+static void sea_release(void *ctx)
+{
+    if (ctx) free(((sea_ctx *)ctx)->soa);
+    free(ctx);
+}
 
 wise_status wise_sea_create(const wise_sea_def *def, wise_sea *out)
 {
@@ -246,6 +280,10 @@ wise_status wise_sea_create(const wise_sea_def *def, wise_sea *out)
     } else if ((st = irregular(&d, s)) != WISE_OK) {
         free(s);
         return st;
+    }
+    if (!pack(s)) {
+        free(s);
+        return WISE_E_NOMEM;
     }
     memset(out, 0, sizeof *out);
     out->size = sizeof *out;

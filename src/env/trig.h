@@ -38,4 +38,44 @@ static inline void wisei_sincos(double x, double *s, double *c)
     }
 }
 
+/* wisei_sincos over WISEI_LANES arguments at once, for the wave sums: the same reduction and
+ * polynomials, with the quadrant applied by arithmetic instead of selects, so that the compiler
+ * can turn each loop into vector operations at -O2. With n = 4 m + q, q in -2..2 (exact: n is
+ * an integer far below 2^52), sin x = A sin r + B cos r and cos x = A cos r - B sin r, where
+ * A = cos(q pi/2) = 1 - |q| and B = sin(q pi/2) = q (2 - |q|) are 1, 0 or -1, exactly: each
+ * result is then exactly +-sin r or +-cos r, the values wisei_sincos gives. */
+#define WISEI_LANES 4
+static inline void wisei_sincos_lanes(const double *x, double *s, double *c)
+{
+    static const double pio2_1 = 1.57079632673412561417e+00, pio2_2 = 6.07710050630396597660e-11,
+                        pio2_3 = 2.02226624871116645580e-21, invpio2 = 6.36619772367581382433e-01;
+    const double shifter = 6755399441055744.0; /* 1.5 * 2^52 */
+    double n[WISEI_LANES], r[WISEI_LANES], z[WISEI_LANES], sr[WISEI_LANES], cr[WISEI_LANES];
+    int l;
+    for (l = 0; l < WISEI_LANES; l++) n[l] = (x[l] * invpio2 + shifter) - shifter;
+    for (l = 0; l < WISEI_LANES; l++) {
+        r[l] = ((x[l] - n[l] * pio2_1) - n[l] * pio2_2) - n[l] * pio2_3;
+        z[l] = r[l] * r[l];
+    }
+    for (l = 0; l < WISEI_LANES; l++) {
+        sr[l] = r[l] + r[l] * z[l] * (-1.66666666666666324348e-01 +
+                                      z[l] * (8.33333333332248946124e-03 +
+                                              z[l] * (-1.98412698298579493134e-04 +
+                                                      z[l] * (2.75573137070700676789e-06 +
+                                                              z[l] * (-2.50507602534068634195e-08 +
+                                                                      z[l] * 1.58969099521155010221e-10)))));
+        cr[l] = 1.0 - 0.5 * z[l] + z[l] * z[l] * (4.16666666666666019037e-02 +
+                                                  z[l] * (-1.38888888888741095749e-03 +
+                                                          z[l] * (2.48015872894767294178e-05 +
+                                                                  z[l] * (-2.75573143513906633035e-07 +
+                                                                          z[l] * (2.08757232129817482790e-09 +
+                                                                                  z[l] * -1.13596475577881948265e-11)))));
+    }
+    for (l = 0; l < WISEI_LANES; l++) {
+        double m4 = (n[l] * 0.25 + shifter) - shifter, q = n[l] - 4.0 * m4, A = 1.0 - fabs(q), B = q * (2.0 - fabs(q));
+        s[l] = A * sr[l] + B * cr[l];
+        c[l] = A * cr[l] - B * sr[l];
+    }
+}
+
 #endif
