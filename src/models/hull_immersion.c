@@ -20,60 +20,63 @@ typedef struct sums {
 } sums;
 
 /* One immersed triangle (p, q, r) relative to the point on the water plane below the CG.
- * pb, qb, rb are its body-axis x coordinates, for the wetted length. */
-static void add_triangle(sums *s, wise_vec3 p, wise_vec3 q, wise_vec3 r, int surf,
-                         const wise_mat3 *C, double zc)
+ * bx holds the corners' body-axis x coordinates, for the wetted length. */
+static void add_triangle(sums *s, wise_vec3 p, wise_vec3 q, wise_vec3 r, int surf, const double *bx)
 {
     double d = v3_dot(p, v3_cross(q, r)) / 6.0;
     wise_vec3 n = v3_scale(v3_cross(v3_sub(q, p), v3_sub(r, p)), 0.5); /* vector area */
-    double area = v3_norm(n);
+    double area = v3_norm(n), nz3 = n.z / 3.0;
     wise_vec3 mpq = v3_scale(v3_add(p, q), 0.5), mqr = v3_scale(v3_add(q, r), 0.5),
-              mrp = v3_scale(v3_add(r, p), 0.5), cen = v3_scale(v3_add(v3_add(p, q), r), 1.0 / 3.0);
+              mrp = v3_scale(v3_add(r, p), 0.5), sum = v3_add(v3_add(p, q), r);
     s->vol += d;
-    s->m1 = v3_add(s->m1, v3_scale(v3_add(v3_add(p, q), r), d / 4.0));
+    s->m1 = v3_add(s->m1, v3_scale(sum, d / 4.0));
     /* The lid (outward normal up) carries minus the wetted surface's net vector area; for any
      * f independent of z, the integral of f over the lid is the sum of f n_z dA over the wetted
      * triangles (edge-midpoint rule: exact for quadratics). */
     s->a += n.z;
-    s->ax += n.z * cen.x;
-    s->ay += n.z * cen.y;
-    s->axx += n.z * (mpq.x * mpq.x + mqr.x * mqr.x + mrp.x * mrp.x) / 3.0;
-    s->ayy += n.z * (mpq.y * mpq.y + mqr.y * mqr.y + mrp.y * mrp.y) / 3.0;
-    s->axy += n.z * (mpq.x * mpq.y + mqr.x * mqr.y + mrp.x * mrp.y) / 3.0;
+    s->ax += nz3 * sum.x;
+    s->ay += nz3 * sum.y;
+    s->axx += nz3 * (mpq.x * mpq.x + mqr.x * mqr.x + mrp.x * mrp.x);
+    s->ayy += nz3 * (mpq.y * mpq.y + mqr.y * mqr.y + mrp.y * mrp.y);
+    s->axy += nz3 * (mpq.x * mpq.y + mqr.x * mqr.y + mrp.x * mrp.y);
     if (surf != WISE_SURFACE_NONE) {
-        /* back to body axes: the centroid whole, the corners' x alone (one row of C each) */
-        wise_vec3 cb = m3_mul(C, v3_sub(cen, v3(0, 0, zc)));
-        double xs[3];
+        /* the centroid's moment in the horizon frame, turned into body axes once at the end */
         int k;
-        xs[0] = C->m[0][0] * p.x + C->m[0][1] * p.y + C->m[0][2] * (p.z - zc);
-        xs[1] = C->m[0][0] * q.x + C->m[0][1] * q.y + C->m[0][2] * (q.z - zc);
-        xs[2] = C->m[0][0] * r.x + C->m[0][1] * r.y + C->m[0][2] * (r.z - zc);
         s->wet[surf] += area;
-        s->wetm[surf] = v3_add(s->wetm[surf], v3_scale(cb, area));
+        s->wetm[surf] = v3_add(s->wetm[surf], v3_scale(sum, area / 3.0));
         for (k = 0; k < 3; k++) {
-            if (xs[k] < s->xmin[surf]) s->xmin[surf] = xs[k];
-            if (xs[k] > s->xmax[surf]) s->xmax[surf] = xs[k];
+            if (bx[k] < s->xmin[surf]) s->xmin[surf] = bx[k];
+            if (bx[k] > s->xmax[surf]) s->xmax[surf] = bx[k];
         }
     }
 }
 
-/* The part of a triangle below the water (z >= 0), as a fan of one or two triangles. */
-static void clip_triangle(sums *s, const wise_vec3 *t, int surf, const wise_mat3 *C, double zc)
+/* The part of a triangle below the water (z >= 0), as a fan of one or two triangles; bx the
+ * corners' body x, interpolated along a cut edge as the point is. */
+static void clip_triangle(sums *s, const wise_vec3 *t, const double *bx, int surf)
 {
     wise_vec3 poly[4];
+    double px[4];
     int n = 0, k;
     for (k = 0; k < 3; k++) {
         wise_vec3 a = t[k], b = t[(k + 1) % 3];
         int ina = a.z >= 0.0, inb = b.z >= 0.0;
-        if (ina) poly[n++] = a;
+        if (ina) {
+            px[n] = bx[k];
+            poly[n++] = a;
+        }
         if (ina != inb) {
             double f = a.z / (a.z - b.z);
             wise_vec3 x = v3_add(a, v3_scale(v3_sub(b, a), f));
             x.z = 0.0;
+            px[n] = bx[k] + f * (bx[(k + 1) % 3] - bx[k]);
             poly[n++] = x;
         }
     }
-    for (k = 1; k + 1 < n; k++) add_triangle(s, poly[0], poly[k], poly[k + 1], surf, C, zc);
+    for (k = 1; k + 1 < n; k++) {
+        const double fx[3] = {px[0], px[k], px[k + 1]};
+        add_triangle(s, poly[0], poly[k], poly[k + 1], surf, fx);
+    }
 }
 
 int wisei_hull_dry(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C)
@@ -117,9 +120,11 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
         }
     for (i = 0; i < h->ntri; i++) {
         wise_vec3 t[3];
+        double bx[3];
         int j, below = 0;
         for (j = 0; j < 3; j++) {
             int vi = h->tri[3 * i + j];
+            bx[j] = h->v[3 * vi];
             if (h->nvert <= VERT_CACHE) {
                 t[j] = hv[vi];
             } else {
@@ -130,8 +135,8 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
             below += t[j].z > 0.0;
         }
         if (below == 0) continue;
-        if (below == 3) add_triangle(&s, t[0], t[1], t[2], h->surf[i], C, pos.z);
-        else clip_triangle(&s, t, h->surf[i], C, pos.z);
+        if (below == 3) add_triangle(&s, t[0], t[1], t[2], h->surf[i], bx);
+        else clip_triangle(&s, t, bx, h->surf[i]);
     }
     {
         wise_immersion im = wise_immersion_default();
@@ -157,7 +162,7 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
             }
             im.wetted_area[k] = s.wet[k];
             if (s.wet[k] > 0.0) {
-                im.wetted_centre[k] = v3_scale(s.wetm[k], 1.0 / s.wet[k]);
+                im.wetted_centre[k] = m3_mul(C, v3_sub(v3_scale(s.wetm[k], 1.0 / s.wet[k]), v3(0, 0, pos.z)));
                 im.wetted_length[k] = s.xmax[k] - s.xmin[k];
             }
         }
