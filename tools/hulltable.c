@@ -17,9 +17,9 @@
 
 /* u = sqrt(s), s the immersion (m: the CG's depth below the one at which the hull touches),
  * sin theta and tan phi (which the attitude matrix gives without a transcendental): nodes, and
- * the ends of each axis. Pitch runs from -5 to 8 deg (52 intervals in sin theta, 0.25 deg
- * apart within 0.003 deg), roll from -3 to 3 deg (6 intervals in tan phi, 1 deg apart within
- * 0.002 deg). */
+ * the ends of each axis. Pitch runs from -5 to 8 deg (52 intervals in sin theta: the nodes
+ * within 0.013 deg of 0.25 deg apart), roll from -3 to 3 deg (6 intervals in tan phi: within
+ * 0.001 deg of 1 deg apart). */
 static const int n[3] = {33, 53, 7};
 static void axes(double *lo, double *step)
 {

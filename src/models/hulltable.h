@@ -4,15 +4,16 @@
  * axes: on the CG's depth z and the attitude's pitch and roll, not on the heading. A table of
  * the mesh's exact clip then answers in a few hundred multiplications what the clip answers in a
  * few thousand. Its first axis is not z but the immersion s = z - z_touch(theta, phi), the depth
- * of the CG below the one at which the hull's lowest point touches the water (found from the
- * mesh's vertices at each evaluation): at a given s the immersed shape changes slowly with the
+ * of the CG below the one at which the hull's lowest point touches the water (found at each
+ * evaluation from the few vertices that can be lowest within the table's attitudes): at a given s the immersed shape changes slowly with the
  * attitude, where at a given z it appears and vanishes. The nodes are spaced evenly in
  * u = sqrt(s): close together where the hull just touches and the wetted shape grows fastest.
  * Between nodes the table interpolates by cubic Hermite along u (the derivatives are tabulated
  * too: the volume's is the waterplane area times 2u, and every integral over the immersed body
  * grows as smoothly) and linearly in sin theta and tan phi, the pitch and roll axes that the
  * attitude matrix gives without an inverse trigonometric function (-C02 and C12 / C22; evenly
- * spaced in them, the nodes are within 0.003 deg of evenly spaced in the angles). Outside its ranges the
+ * spaced in them, the nodes lie within 0.013 deg in pitch and 0.001 deg in roll of evenly spaced
+ * angles). Outside its ranges the
  * model falls back to the exact clip. The error this costs is measured against the exact clip
  * over the whole table, at its nodes and between them, by tests/test_hulltable.c. */
 #ifndef WISE_MODELS_HULLTABLE_H
