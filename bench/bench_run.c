@@ -1,10 +1,11 @@
 /* Run benchmark: the WiSE-8's take-off (35 s, RK4 at 1 ms) with the CSV recorder off and on at
- * 50 Hz, and with RK45; then the turn flown 35 s and 350 s with the recorder on, to show that a
+ * 50 Hz, and with RK45; then the turn flown 35, 350 and 3,500 s with the recorder on, to show that a
  * run's cost is linear in its length. Prints steps per second, the recorder's cost and the cost
  * per second of flight; asserts nothing. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 #include <wise/wise.h>
 #include "bench.h"
 
@@ -32,8 +33,8 @@ static double fly(int integrator, const char *csv, long *steps)
     rd.rtol = 1e-7;
     rd.atol = 1e-8;
     rd.schedule = sc;
+    if (csv && wise_sink_csv(csv, 0, &sink) != WISE_OK) csv = NULL; /* never replaces a file */
     if (csv) {
-        wise_sink_csv(csv, 1, &sink);
         rd.sink = &sink;
         rd.output_rate = 50.0;
     }
@@ -53,9 +54,9 @@ static double fly(int integrator, const char *csv, long *steps)
 
 /* The shipped turn (the pilot holding a 600 m turn at 40 m/s and H 2 m: the same flight all
  * along) flown for t_end s, its time history to CSV at 20 Hz: the best wall time of three. */
-static double turn(const char *t_end)
+static double turn(const char *t_end, const char *csv)
 {
-    const char *csv = "/tmp/wise-bench-long.csv", *text = wise_scenario_builtin_text("turn"), *set[1];
+    const char *text = wise_scenario_builtin_text("turn"), *set[1];
     char key[32];
     wise_scenario *sc = NULL;
     double best = 1e300;
@@ -66,7 +67,7 @@ static double turn(const char *t_end)
     for (k = 0; k < 3; k++) {
         wise_summary sum = wise_summary_default();
         double t0 = bench_now(), t1;
-        wise_scenario_run(sc, csv, 1, NULL, &sum);
+        wise_scenario_run(sc, csv, 0, NULL, &sum);
         t1 = bench_now();
         remove(csv);
         if (t1 - t0 < best) best = t1 - t0;
@@ -78,7 +79,12 @@ static double turn(const char *t_end)
 int main(void)
 {
     long n0, n1, n2;
-    double off = fly(WISE_INTEGRATOR_RK4, NULL, &n0), on = fly(WISE_INTEGRATOR_RK4, "/tmp/wise-bench-run.csv", &n1);
+    char csv[64];
+    double off, on;
+    /* a file of this process's own, never one that was there before (the runs refuse to replace one) */
+    snprintf(csv, sizeof csv, "/tmp/wise-bench-%ld.csv", (long)getpid());
+    off = fly(WISE_INTEGRATOR_RK4, NULL, &n0);
+    on = fly(WISE_INTEGRATOR_RK4, csv, &n1);
     double rk45 = fly(WISE_INTEGRATOR_RK45, NULL, &n2);
     printf("== bench_run (the take-off, 35 s of flight; one core)\n");
     printf("%-34s %12.0f RK4 steps/s  (%.3f s wall, real time x %.0f)\n", "recorder off", n0 / off, off, 35.0 / off);
@@ -86,10 +92,13 @@ int main(void)
            100.0 * (on - off) / off);
     printf("%-34s %12ld steps in %.3f s wall (real time x %.0f)\n", "RK45, rtol 1e-7", n2, rk45, 35.0 / rk45);
     {
-        double a = turn("35"), b = turn("350");
-        printf("%-34s %12.2f us per second of flight (35 s)\n", "the turn, its pilot, CSV at 20 Hz", 1e6 * a / 35.0);
-        printf("%-34s %12.2f us per second of flight (350 s): %.2f x the 35 s run's (linear: 1)\n", "", 1e6 * b / 350.0,
-               (b / 350.0) / (a / 35.0));
+        /* the 35 s run carries the craft's set-up and trim too; from 350 s on it is lost */
+        double a = turn("35", csv), b = turn("350", csv), c = turn("3500", csv);
+        printf("%-34s %12.2f us per second of flight (35 s, with the set-up)\n", "the turn, its pilot, CSV at 20 Hz",
+               1e6 * a / 35.0);
+        printf("%-34s %12.2f us per second of flight (350 s)\n", "", 1e6 * b / 350.0);
+        printf("%-34s %12.2f us per second of flight (3,500 s): %.2f x the 350 s run's (linear: 1)\n", "",
+               1e6 * c / 3500.0, (c / 3500.0) / (b / 350.0));
     }
     return 0;
 }
