@@ -62,15 +62,12 @@ int wisei_mat3_inverse_sym(const wise_mat3 *m, wise_mat3 *out);
 
 int wisei_controls_valid(const wise_controls *c);
 
-/* Nonzero when all n values are finite: x * 0 is 0 for a finite x and NaN for an infinite or
- * NaN one, so the sum is 0 exactly when every value is finite (one multiply-add each, which the
- * compiler can pair into vector operations; the build has no fast-math to fold x * 0 away). */
 static inline int wisei_all_finite(const double *v, size_t n)
 {
     size_t i;
-    double z = 0.0;
-    for (i = 0; i < n; i++) z += v[i] * 0.0;
-    return z == 0.0;
+    int ok = 1;
+    for (i = 0; i < n; i++) ok &= isfinite(v[i]) != 0;
+    return ok;
 }
 
 #endif

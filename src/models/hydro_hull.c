@@ -99,9 +99,10 @@ static wise_status hull_eval(void *ctx, const wise_condition *cond, wise_wrench 
     const wise_condition *c;
     wise_status st = wisei_on_water(cond, &buf, &c); /* waves: the calm model on the local plane */
     if (st != WISE_OK) return st;
-    if (!wisei_all_finite(&c->pos_ned.x, 3) || !wisei_all_finite(&c->vel_body.x, 3) ||
-        !wisei_all_finite(&c->rates_body.x, 3) || !wisei_all_finite(&c->dcm.m[0][0], 9) ||
-        !isfinite(c->mass) || !isfinite(c->g))
+    /* & rather than ||: every test is cheap, and without branches between them they run together */
+    if (!(wisei_all_finite(&c->pos_ned.x, 3) & wisei_all_finite(&c->vel_body.x, 3) &
+          wisei_all_finite(&c->rates_body.x, 3) & wisei_all_finite(&c->dcm.m[0][0], 9) & (isfinite(c->mass) != 0) &
+          (isfinite(c->g) != 0)))
         return WISE_E_NONFINITE;
     if (am) memset(am, 0, 36 * sizeof *am);
     if (wisei_hull_dry(h->hull, c->pos_ned, &c->dcm)) { /* in flight: nothing to immerse */
