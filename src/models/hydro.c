@@ -50,10 +50,10 @@ double wisei_sottorf(double trim)
     return ((-0.0002 * t + 0.0021) * t - 0.01) * t + 1.0;
 }
 
-double wisei_planing_trim(const wisei_planing_state *s, const wise_mat3 *dcm)
+double wisei_planing_sin_trim(const wisei_planing_state *s, const wise_mat3 *dcm)
 {
     wise_vec3 tn = m3_tmul(dcm, s->tangent);
-    return asin(fmax(-1.0, fmin(1.0, -tn.z)));
+    return fmax(-1.0, fmin(1.0, -tn.z));
 }
 
 static void add_at(wise_wrench *w, wise_vec3 r, wise_vec3 f)
@@ -126,7 +126,7 @@ static void friction(const wise_hydro_def *d, const wise_condition *c, const wis
         if (p->present) area += p->lambda * p->beam * p->beam / p->cos_deadrise;
     }
     area = fmax(area, g->wet_area);
-    if (fore->present) trim = fore->trim;
+    if (fore->present) trim = asin(fore->sin_trim);
     ratio = wisei_sottorf(trim);
     u = ratio * vb.x;
     re = fabs(u) * g->wet_length / d->viscosity;

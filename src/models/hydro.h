@@ -13,7 +13,7 @@ typedef struct wisei_planing_state {
     wise_vec3 tangent;  /* unit keel direction forward from the trailing edge, body axes */
     double beam, deadrise, cos_deadrise;
     double lambda;      /* mean wetted length / beam (0: dry) */
-    double trim;        /* the keel's angle above the horizon, rad (wisei_planing_trim) */
+    double sin_trim;    /* sine of the keel's angle above the horizon (wisei_planing_sin_trim) */
 } wisei_planing_state;
 
 /* What either source (hull mesh or tables) tells about the immersion. */
@@ -37,8 +37,8 @@ void wisei_hydro_forces(const wise_hydro_def *d, const wise_condition *c, const 
 void wisei_hydro_added_mass(const wise_hydro_def *d, const wise_condition *c, const wisei_hydro_geom *g, double *am,
                             wise_wrench *out);
 
-/* The angle of a planing surface's keel above the horizon, rad, for attitude dcm (C_bh). */
-double wisei_planing_trim(const wisei_planing_state *s, const wise_mat3 *dcm);
+/* The sine of a planing surface's keel angle above the horizon, for attitude dcm (C_bh). */
+double wisei_planing_sin_trim(const wisei_planing_state *s, const wise_mat3 *dcm);
 
 /* Eq. B-10 (Sottorf): mean bottom water velocity over craft speed at a bottom trim in rad. */
 double wisei_sottorf(double trim);

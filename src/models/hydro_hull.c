@@ -23,7 +23,7 @@ typedef struct hull_ctx {
  * tan(tau)) (eq. B-7 with Savitsky's eq. 3 for the keel-chine difference). */
 static void planing_state(const wisei_planing_surface *p, const wise_condition *c, wisei_planing_state *s)
 {
-    double lk = 0.0, prev, tau, st;
+    double lk = 0.0, prev, st;
     int i;
     s->present = p->present;
     s->lambda = 0.0;
@@ -33,8 +33,7 @@ static void planing_state(const wisei_planing_surface *p, const wise_condition *
     s->beam = p->beam;
     s->deadrise = p->deadrise;
     s->cos_deadrise = p->cos_deadrise;
-    st = fmax(-1.0, fmin(1.0, -m3_tmul(&c->dcm, s->tangent).z)); /* sin tau (wisei_planing_trim) */
-    s->trim = tau = asin(st);
+    s->sin_trim = st = wisei_planing_sin_trim(s, &c->dcm); /* sin tau */
     prev = m3_tmul(&c->dcm, p->keel[0]).z + c->pos_ned.z;
     if (!(prev > 0.0)) return; /* the trailing edge is dry */
     for (i = 1; i < p->nkeel; i++) {
@@ -48,7 +47,7 @@ static void planing_state(const wisei_planing_surface *p, const wise_condition *
         break;
     }
     if (p->deadrise == 0.0) s->lambda = lk / p->beam;
-    else if (tau > 0.0) /* tan(tau) from sin(tau), tau being below 90 deg */
+    else if (st > 0.0) /* tau > 0; tan(tau) from sin(tau), tau being below 90 deg */
         s->lambda = fmax(0.0, lk / p->beam - p->tan_deadrise * sqrt(1.0 - st * st) / (2.0 * WISEI_PI * st));
 }
 

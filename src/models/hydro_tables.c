@@ -94,8 +94,8 @@ static wise_status tables_eval(void *ctx, const wise_condition *cond, wise_wrenc
     g.planing[1] = t->planing[1];
     g.planing[0].lambda = fmax(0.0, v[LF]);
     g.planing[1].lambda = fmax(0.0, v[LA]);
-    g.planing[0].trim = wisei_planing_trim(&g.planing[0], &c->dcm);
-    g.planing[1].trim = wisei_planing_trim(&g.planing[1], &c->dcm);
+    g.planing[0].sin_trim = wisei_planing_sin_trim(&g.planing[0], &c->dcm);
+    g.planing[1].sin_trim = wisei_planing_sin_trim(&g.planing[1], &c->dcm);
     wisei_hydro_forces(&t->def, c, &g, out);
     if (am) wisei_hydro_added_mass(&t->def, c, &g, am, out);
     if (t->floats) {
