@@ -90,8 +90,8 @@ wise_status wise_craft_create(const wise_craft_def *def, wise_craft **out)
     }
     for (i = 0; i < WISE_SLOT_COUNT; i++) c->slot[i] = wise_model_default();
     c->atmosphere = wise_atmosphere_isa();
-    c->sea.size = sizeof c->sea;
-    c->wind.size = sizeof c->wind;
+    c->sea = wise_sea_calm();
+    c->wind = wise_wind_still();
     *out = c;
     return WISE_OK;
 }
@@ -177,10 +177,8 @@ wise_status wise_craft_set_atmosphere(wise_craft *craft, const wise_atmosphere *
 
 wise_status wise_craft_set_sea(wise_craft *craft, const wise_sea *sea)
 {
-    wise_sea s;
+    wise_sea s = wise_sea_calm();
     if (!craft) return WISE_E_NULL;
-    memset(&s, 0, sizeof s);
-    s.size = sizeof s;
     if (sea) {
         if (sea->size != sizeof *sea) return WISE_E_SIZE; /* new in this release */
         if (!(sea->crest >= 0.0)) return WISE_E_RANGE;
@@ -193,10 +191,8 @@ wise_status wise_craft_set_sea(wise_craft *craft, const wise_sea *sea)
 
 wise_status wise_craft_set_wind(wise_craft *craft, const wise_wind *wind)
 {
-    wise_wind w;
+    wise_wind w = wise_wind_still();
     if (!craft) return WISE_E_NULL;
-    memset(&w, 0, sizeof w);
-    w.size = sizeof w;
     if (wind) {
         if (wind->size != sizeof *wind) return WISE_E_SIZE; /* new in this release */
         w = *wind;

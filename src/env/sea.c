@@ -23,15 +23,13 @@ typedef struct wave {
     double aax, aay, aa; /* a omega^2 along k, and a omega^2: the acceleration's */
 } wave;
 
-/* The waves again as arrays, field by field, padded with waves of no amplitude to whole blocks
- * of WISEI_LANES, for the sum's vectorised loop. */
+/* The waves as arrays, field by field, padded with waves of no amplitude to whole blocks of
+ * WISEI_LANES, for the sum's vectorised loop. */
 enum { F_KX, F_KY, F_OMEGA, F_PHASE, F_A, F_AKX, F_AKY, F_AUX, F_AUY, F_AW, F_AAX, F_AAY, F_AA, F_COUNT };
 
 typedef struct sea_ctx {
-    int n;
-    int padded;   /* n rounded up to whole blocks */
-    double *soa;  /* F_COUNT arrays of padded values */
-    wave w[];
+    int padded;    /* the number of waves rounded up to whole blocks */
+    double soa[];  /* F_COUNT arrays of padded values */
 } sea_ctx;
 
 wise_sea_def wise_sea_def_default(void)
@@ -153,7 +151,7 @@ static void set_wave(wave *w, double a, double omega, double dir, double phase)
 /* The irregular sum: equal-energy bands of the spectrum over [BAND_LO, BAND_HI] wp, each wave
  * scaled to carry m0 / n of the whole spectrum, so that the sum's Hs is the one asked for. The
  * band edges invert the cumulative energy, by trapezoids on GRID intervals, linearly. */
-static wise_status irregular(const wise_sea_def *d, sea_ctx *s)
+static wise_status irregular(const wise_sea_def *d, wave *w)
 {
     double wp = 2.0 * PI / d->period, lo = BAND_LO * wp, h = (BAND_HI - BAND_LO) * wp / GRID;
     double a = sqrt(2.0 * d->height * d->height / 16.0 / d->components), edge_lo = lo, *cdf;
@@ -166,7 +164,7 @@ static wise_status irregular(const wise_sea_def *d, sea_ctx *s)
         while (i < GRID - 1 && cdf[i + 1] < target) i++;
         f = cdf[i + 1] > cdf[i] ? (target - cdf[i]) / (cdf[i + 1] - cdf[i]) : 1.0;
         edge_hi = j + 1 == d->components ? lo + GRID * h : lo + (i + fmin(1.0, fmax(0.0, f))) * h;
-        set_wave(&s->w[j], a, edge_lo + (edge_hi - edge_lo) * wisei_uniform(d->seed, 0, (uint64_t)j),
+        set_wave(&w[j], a, edge_lo + (edge_hi - edge_lo) * wisei_uniform(d->seed, 0, (uint64_t)j),
                  d->direction + spread(d, j), 2.0 * PI * wisei_uniform(d->seed, 1, (uint64_t)j));
         edge_lo = edge_hi;
     }
@@ -233,20 +231,20 @@ static wise_status sea_many(void *ctx, double t, int n, const double *x, const d
     return WISE_OK;
 }
 
-/* The waves' arrays (sea_many's) from the built waves; 0 when out of memory. */
-static int pack(sea_ctx *s)
+/* The context of n built waves: their arrays for sea_many (NULL when out of memory). */
+static sea_ctx *pack(const wave *w, int n)
 {
-    int i;
-    s->padded = (s->n + WISEI_LANES - 1) / WISEI_LANES * WISEI_LANES;
-    if (!(s->soa = (double *)calloc((size_t)F_COUNT * (size_t)s->padded, sizeof *s->soa))) return 0;
-    for (i = 0; i < s->n; i++) {
-        const wave *w = &s->w[i];
-        const double v[F_COUNT] = {w->kx, w->ky, w->omega, w->phase, w->a, w->akx, w->aky,
-                                   w->aux, w->auy, w->aw, w->aax, w->aay, w->aa};
-        int k;
-        for (k = 0; k < F_COUNT; k++) s->soa[(size_t)k * (size_t)s->padded + (size_t)i] = v[k];
+    const int padded = (n + WISEI_LANES - 1) / WISEI_LANES * WISEI_LANES;
+    sea_ctx *s = (sea_ctx *)calloc(1, sizeof *s + (size_t)F_COUNT * (size_t)padded * sizeof s->soa[0]);
+    int i, k;
+    if (!s) return NULL;
+    s->padded = padded;
+    for (i = 0; i < n; i++) {
+        const double v[F_COUNT] = {w[i].kx, w[i].ky, w[i].omega, w[i].phase, w[i].a, w[i].akx, w[i].aky,
+                                   w[i].aux, w[i].auy, w[i].aw, w[i].aax, w[i].aay, w[i].aa};
+        for (k = 0; k < F_COUNT; k++) s->soa[(size_t)k * (size_t)padded + (size_t)i] = v[k];
     }
-    return 1;
+    return s;
 }
 
 static wise_status sea_eval(void *ctx, double t, double x, double y, wise_water *out)
@@ -254,17 +252,15 @@ static wise_status sea_eval(void *ctx, double t, double x, double y, wise_water 
     return sea_many(ctx, t, 1, &x, &y, out);
 }
 
-static void sea_release(void *ctx)
-{
-    if (ctx) free(((sea_ctx *)ctx)->soa);
-    free(ctx);
-}
+static void sea_release(void *ctx) { free(ctx); }
 
 wise_status wise_sea_create(const wise_sea_def *def, wise_sea *out)
 {
     wise_sea_def d;
     wise_status st;
     sea_ctx *s;
+    wave *w;
+    double crest = 0.0;
     int n, i;
     if (!def || !out) return WISE_E_NULL;
     if ((st = take_def(def, &d)) != WISE_OK) return st;
@@ -273,18 +269,16 @@ wise_status wise_sea_create(const wise_sea_def *def, wise_sea *out)
         return WISE_OK;
     }
     n = d.kind == WISE_SEA_AIRY ? 1 : d.components;
-    if (!(s = (sea_ctx *)malloc(sizeof *s + (size_t)n * sizeof s->w[0]))) return WISE_E_NOMEM;
-    s->n = n;
-    if (d.kind == WISE_SEA_AIRY) {
-        set_wave(&s->w[0], 0.5 * d.height, 2.0 * PI / d.period, d.direction, d.phase);
-    } else if ((st = irregular(&d, s)) != WISE_OK) {
-        free(s);
+    if (!(w = (wave *)malloc((size_t)n * sizeof *w))) return WISE_E_NOMEM;
+    if (d.kind == WISE_SEA_AIRY) set_wave(&w[0], 0.5 * d.height, 2.0 * PI / d.period, d.direction, d.phase);
+    else if ((st = irregular(&d, w)) != WISE_OK) {
+        free(w);
         return st;
     }
-    if (!pack(s)) {
-        free(s);
-        return WISE_E_NOMEM;
-    }
+    s = pack(w, n);
+    for (i = 0; i < n; i++) crest += w[i].a;
+    free(w);
+    if (!s) return WISE_E_NOMEM;
     memset(out, 0, sizeof *out);
     out->size = sizeof *out;
     out->name = d.kind == WISE_SEA_AIRY ? "airy" : d.kind == WISE_SEA_PM ? "pierson-moskowitz" : "jonswap";
@@ -292,7 +286,7 @@ wise_status wise_sea_create(const wise_sea_def *def, wise_sea *out)
     out->eval = sea_eval;
     out->eval_many = sea_many;
     out->release = sea_release;
-    for (i = 0; i < n; i++) out->crest += s->w[i].a;
+    out->crest = crest;
     return WISE_OK;
 }
 
