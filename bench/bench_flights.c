@@ -7,21 +7,20 @@
 #include <wise/wise.h>
 #include "bench.h"
 
+/* A shipped scenario with keys changed (NULL if it does not parse). */
+static wise_scenario *with_keys(const char *name, const char **set, size_t n)
+{
+    const char *text = wise_scenario_builtin_text(name);
+    wise_scenario *s = NULL;
+    return wise_scenario_parse_set(text, strlen(text), name, set, n, &s, NULL) == WISE_OK ? s : NULL;
+}
+
 /* The shipped scenario on the hull's table, if it flies the hull at all (NULL if not). */
 static wise_scenario *on_table(const char *name)
 {
     const char *text = wise_scenario_builtin_text(name), *set[1] = {"craft.hydro=hull-table"};
-    wise_scenario *s = NULL;
     if (!text || !strstr(text, "hydro = hull\n")) return NULL;
-    return wise_scenario_parse_set(text, strlen(text), name, set, 1, &s, NULL) == WISE_OK ? s : NULL;
-}
-
-/* The shipped take-off with keys changed (NULL if it does not parse). */
-static wise_scenario *takeoff_with(const char **set, size_t n)
-{
-    const char *text = wise_scenario_builtin_text("takeoff");
-    wise_scenario *s = NULL;
-    return wise_scenario_parse_set(text, strlen(text), "takeoff", set, n, &s, NULL) == WISE_OK ? s : NULL;
+    return with_keys(name, set, 1);
 }
 
 static void fly(const char *label, const wise_scenario *s)
@@ -71,7 +70,7 @@ int main(void)
          * model, 1e-4 does not) */
         const char *exact[2] = {"run.integrator=rk45", "run.rtol=1e-5"},
                    *table[3] = {"run.integrator=rk45", "run.rtol=1e-5", "craft.hydro=hull-table"};
-        wise_scenario *a = takeoff_with(exact, 2), *b = takeoff_with(table, 3);
+        wise_scenario *a = with_keys("takeoff", exact, 2), *b = with_keys("takeoff", table, 3);
         if (!a || !b) return 1;
         fly("takeoff", a);
         fly("takeoff, hull-table", b);
