@@ -185,63 +185,61 @@ class Craft:
         check(L.lib.wise_craft_set_atmosphere(self._h, ctypes.byref(a)), "set_atmosphere")
 
 
-class _PythonAir:
-    """Keeps a Python atmosphere's callback alive as long as the craft that calls it."""
+class _PythonCallback:
+    """Keeps a Python callable's C callback (of ctypes type cfunc) alive as long as the craft that
+    calls it. The library must never see a Python exception: one raised by the callable is kept in
+    last_error and the step that called it fails with WISE_E_MODEL."""
 
-    def __init__(self, fn):
+    def __init__(self, fn, cfunc):
         self.fn = fn
         self.last_error = None
-        self.cb = L.AIR_FN(self._call)
+        self.cb = cfunc(self._call)
 
-    def _call(self, ctx, altitude, out):
+    def _call(self, *args):
         try:
-            t, p, rho, a = self.fn(altitude)
-            out.contents.temperature, out.contents.pressure = t, p
-            out.contents.density, out.contents.sound_speed = rho, a
-            return 0
-        except Exception as e:  # the library must never see a Python exception
-            self.last_error = e
-            return L.WISE_E_MODEL
-
-
-class _PythonSea:
-    """Holds a Python sea's callback alive as long as the craft that calls it."""
-
-    def __init__(self, fn):
-        self.fn = fn
-        self.last_error = None
-        self.cb = L.SEA_FN(self._call)
-
-    def _call(self, ctx, t, x, y, out):
-        try:
-            r = self.fn(t, x, y)
-            w = out.contents
-            w.elevation = float(r[0])
-            w.normal = L.Vec3(*r[1])
-            w.velocity = L.Vec3(*r[2])
-            w.acceleration = L.Vec3(*(r[3] if len(r) > 3 else (0.0, 0.0, 0.0)))
-            return 0
-        except Exception as e:  # the library must never see a Python exception
-            self.last_error = e
-            return L.WISE_E_MODEL
-
-
-class _PythonWind:
-    """Holds a Python wind's callback alive as long as the craft that calls it."""
-
-    def __init__(self, fn):
-        self.fn = fn
-        self.last_error = None
-        self.cb = L.WIND_FN(self._call)
-
-    def _call(self, ctx, t, pos, out):
-        try:
-            v = self.fn(t, (pos.x, pos.y, pos.z))
-            out.contents.x, out.contents.y, out.contents.z = (float(c) for c in v)
+            self._fill(*args)
             return 0
         except Exception as e:
             self.last_error = e
             return L.WISE_E_MODEL
+
+
+class _PythonAir(_PythonCallback):
+    """A Python atmosphere: altitude -> (temperature, pressure, density, speed of sound)."""
+
+    def __init__(self, fn):
+        super().__init__(fn, L.AIR_FN)
+
+    def _fill(self, ctx, altitude, out):
+        t, p, rho, a = self.fn(altitude)
+        out.contents.temperature, out.contents.pressure = t, p
+        out.contents.density, out.contents.sound_speed = rho, a
+
+
+class _PythonSea(_PythonCallback):
+    """A Python sea: (t, x, y) -> (elevation, normal, velocity[, acceleration])."""
+
+    def __init__(self, fn):
+        super().__init__(fn, L.SEA_FN)
+
+    def _fill(self, ctx, t, x, y, out):
+        r = self.fn(t, x, y)
+        w = out.contents
+        w.elevation = float(r[0])
+        w.normal = L.Vec3(*r[1])
+        w.velocity = L.Vec3(*r[2])
+        w.acceleration = L.Vec3(*(r[3] if len(r) > 3 else (0.0, 0.0, 0.0)))
+
+
+class _PythonWind(_PythonCallback):
+    """A Python wind: (t, (north, east, down)) -> wind velocity (north, east, down)."""
+
+    def __init__(self, fn):
+        super().__init__(fn, L.WIND_FN)
+
+    def _fill(self, ctx, t, pos, out):
+        v = self.fn(t, (pos.x, pos.y, pos.z))
+        out.contents.x, out.contents.y, out.contents.z = (float(c) for c in v)
 
 
 class State:
