@@ -8,13 +8,15 @@
 #define HERMITE_EVEN (WISEI_HT_SMOOTH & ~1) /* the Hermite quantities, rounded down to pairs */
 
 /* The CG's depth at which the hull's lowest vertex touches the water, in an attitude whose body
- * "down" (NED z in body axes) is the third column of C. */
-static double z_touch(const wise_hull *h, double d0, double d1, double d2)
+ * "down" (NED z in body axes) is the third column of C: over the candidates tc alone, where an
+ * attitude inside the table's ranges makes one of them the lowest (wisei_hulltable_candidates;
+ * the same value), or over every vertex when tc is NULL. */
+static double z_touch(const wise_hull *h, const wisei_hulltable_touch *tc, double d0, double d1, double d2)
 {
     double low = -INFINITY;
-    size_t i;
-    for (i = 0; i < h->nvert; i++) {
-        const double *v = h->v + 3 * i;
+    size_t i, n = tc ? (size_t)tc->n : h->nvert;
+    for (i = 0; i < n; i++) {
+        const double *v = h->v + 3 * (tc ? (size_t)tc->vertex[i] : i);
         double dz = d0 * v[0] + d1 * v[1] + d2 * v[2];
         if (dz > low) low = dz;
     }
@@ -63,7 +65,7 @@ wise_status wisei_hulltable_node(const wise_hull *h, double u, double theta, dou
     e.theta = theta;
     e.psi = 0.0;
     if ((st = wise_dcm_from_euler(e, &C)) != WISE_OK) return st;
-    z = s + z_touch(h, C.m[0][2], C.m[1][2], C.m[2][2]);
+    z = s + z_touch(h, NULL, C.m[0][2], C.m[1][2], C.m[2][2]);
     if ((st = values_at(h, z, &C, out)) != WISE_OK) return st;
     if (s <= 0.0) {
         /* at the touch d/du = 2 u d/ds is 0, whatever the kink there */
@@ -74,21 +76,6 @@ wise_status wisei_hulltable_node(const wise_hull *h, double u, double theta, dou
     if ((st = values_at(h, z - dz, &C, up)) != WISE_OK) return st;
     for (k = 0; k < WISEI_HT_SMOOTH; k++) out[WISEI_HT_NQ + k] = 2.0 * u * (down[k] - up[k]) / (2.0 * dz);
     return WISE_OK;
-}
-
-/* The largest of dz = d . v over the candidates alone, where an attitude inside the table's
- * ranges makes one of them the lowest (wisei_hulltable_candidates); the same value z_touch's
- * loop over all vertices finds. */
-static double z_touch_of(const wise_hull *h, const wisei_hulltable_touch *tc, double d0, double d1, double d2)
-{
-    double low = -INFINITY;
-    int i;
-    for (i = 0; i < tc->n; i++) {
-        const double *v = h->v + 3 * tc->vertex[i];
-        double dz = d0 * v[0] + d1 * v[1] + d2 * v[2];
-        if (dz > low) low = dz;
-    }
-    return -low;
 }
 
 int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, int *vertex)
@@ -115,7 +102,7 @@ int wisei_hulltable_candidates(const wisei_hulltable *t, const wise_hull *h, int
     for (j = 0; j < nt; j++)
         for (k = 0; k < np; k++) {
             double th = fmin(th0 + j * delta, th1), ph = fmin(ph0 + k * delta, ph1);
-            double d0 = -sin(th), d1 = cos(th) * sin(ph), d2 = cos(th) * cos(ph), low = -z_touch(h, d0, d1, d2);
+            double d0 = -sin(th), d1 = cos(th) * sin(ph), d2 = cos(th) * cos(ph), low = -z_touch(h, NULL, d0, d1, d2);
             for (i = 0; i < h->nvert; i++) {
                 const double *v = h->v + 3 * i;
                 if (d0 * v[0] + d1 * v[1] + d2 * v[2] >= low - margin) vertex[i] = 1;
@@ -139,8 +126,7 @@ int wisei_hulltable_geometry(const wisei_hulltable *t, const wise_hull *hull, do
     inside = x[1] >= t->lo[1] && x[1] <= t->lo[1] + (t->n[1] - 1) * t->step[1] && x[2] >= t->lo[2] &&
              x[2] <= t->lo[2] + (t->n[2] - 1) * t->step[2];
     {
-        const double sd = z - (inside ? z_touch_of(hull, &t->touch, C->m[0][2], C->m[1][2], C->m[2][2])
-                                            : z_touch(hull, C->m[0][2], C->m[1][2], C->m[2][2]));
+        const double sd = z - z_touch(hull, inside ? &t->touch : NULL, C->m[0][2], C->m[1][2], C->m[2][2]);
         if (sd < 0.0) { /* above the water: dry, whatever the attitude */
             memset(g, 0, sizeof *g);
             return 1;
