@@ -145,6 +145,69 @@ static void test_patch_equals_points(void **unused)
     }
 }
 
+static int moments_equal(const wise_sea_moments *a, const wise_sea_moments *b)
+{
+    return a->elevation == b->elevation && a->elevation_along == b->elevation_along &&
+           a->elevation_across == b->elevation_across && vmax(a->velocity, b->velocity) == 0.0 &&
+           vmax(a->velocity_along, b->velocity_along) == 0.0 && vmax(a->velocity_across, b->velocity_across) == 0.0 &&
+           vmax(a->acceleration, b->acceleration) == 0.0;
+}
+
+/* The core's pair of patches in one call (the wing's 2 by 2 for its elevation, the hull's 4 by 2
+ * in full, on the same axes: the built-in sea sums both in one pass over the waves) gives the
+ * same values as each patch alone, which test_patch_equals_points holds to the points; a pair
+ * on other axes or rules too. For each of the five seas, 300 random pairs from 0 to 1e4 s
+ * within 1 km. */
+static void test_pair_equals_single(void **unused)
+{
+    static const struct { int kind, n; double hs, tp, spread; } seas[] = {
+        {WISE_SEA_JONSWAP, 128, 1.5, 5.5, 10.0}, {WISE_SEA_JONSWAP, 128, 0.5, 3.5, 0.0},
+        {WISE_SEA_PM, 512, 1.25, 5.0, 0.0},      {WISE_SEA_JONSWAP, 32, 0.02, 0.5, 30.0},
+        {WISE_SEA_AIRY, 1, 2.0, 8.0, 0.0}};
+    uint64_t seed = 77;
+    size_t i;
+    int j;
+    (void)unused;
+    for (i = 0; i < sizeof seas / sizeof seas[0]; i++) {
+        wise_sea_def d = wise_sea_def_default();
+        wise_sea sea;
+        d.kind = seas[i].kind;
+        d.components = seas[i].n;
+        d.height = seas[i].hs;
+        d.period = seas[i].tp;
+        d.spreading = seas[i].spread;
+        d.direction = 0.7 * (double)i;
+        assert_ok(wise_sea_create(&d, &sea));
+        for (j = 0; j < 300; j++) {
+            wise_sea_patch p[2];
+            wise_sea_moments two[2], one[2];
+            const double t = 1e4 * rnd(&seed), off = 10.0 * (rnd(&seed) - 0.5);
+            int k;
+            p[1] = random_patch(&seed, 1e3);
+            p[1].along = 4;
+            p[1].across = 2;
+            p[1].elevation_only = 0;
+            p[0] = p[1];
+            p[0].x = p[1].x + off * p[1].ax; /* the wing ahead of or behind the hull's centre */
+            p[0].y = p[1].y + off * p[1].ay;
+            p[0].length = 0.3 + 3.0 * rnd(&seed);
+            p[0].width = 1.0 + 20.0 * rnd(&seed);
+            p[0].along = 2;
+            p[0].elevation_only = 1;
+            if (j % 10 == 9) p[0].ax += 1e-3; /* not the core's pair: summed one by one */
+            if (j % 10 == 8) p[0].along = 3;
+            for (k = 0; k < 2; k++) two[k] = one[k] = wise_sea_moments_default();
+            assert_ok(sea.eval_patch(sea.ctx, t, 2, p, two));
+            assert_ok(sea.eval_patch(sea.ctx, t, 1, &p[0], &one[0]));
+            assert_ok(sea.eval_patch(sea.ctx, t, 1, &p[1], &one[1]));
+            assert_true(moments_equal(&two[0], &one[0]));
+            assert_true(moments_equal(&two[1], &one[1]));
+            assert_true(two[0].elevation != 0.0 && two[1].velocity_along.z != 0.0);
+        }
+        wise_sea_release(&sea);
+    }
+}
+
 /* The moments' sums themselves, for one Airy wave along the along axis: the rule's sums in
  * closed form, sum_i w_i cos(th + k s_i) for the two-point rule being cos(th) cos(k s), s the
  * node, and sum_i w_i s_i cos(...) = -s sin(th) sin(k s). */
@@ -414,6 +477,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_patch_equals_points),
         cmocka_unit_test(test_patch_of_one_wave),
+        cmocka_unit_test(test_pair_equals_single),
         cmocka_unit_test(test_condition_from_patches),
         cmocka_unit_test(test_flight_from_patches),
         cmocka_unit_test(test_core_asks_patches),

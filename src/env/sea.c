@@ -407,9 +407,127 @@ static void patch_moments(const sea_ctx *s, double t, const wise_sea_patch *p, w
     memcpy(out, &m, out->size < sizeof m ? out->size : sizeof m); /* the caller's size kept */
 }
 
+/* One table sine and cosine (table_sincos's steps for one argument u, in the table's turns):
+ * the same operations, so that the same value comes out. */
+#define TABLE_ONE(table, u, c, s)                                                                      \
+    do {                                                                                               \
+        const double shifted_ = (u) + WISEI_TRIG_SHIFTER, f_ = (u) - (shifted_ - WISEI_TRIG_SHIFTER);   \
+        const double z_ = f_ * f_, sr_ = f_ * (TS1 + z_ * TS3), cr_ = 1.0 + z_ * TC2;                    \
+        int64_t m_;                                                                                    \
+        memcpy(&m_, &shifted_, sizeof m_);                                                             \
+        m_ = 2 * (m_ & (TABLE_N - 1));                                                                 \
+        (c) = (table)[m_] * cr_ - (table)[m_ + 1] * sr_;                                               \
+        (s) = (table)[m_ + 1] * cr_ + (table)[m_] * sr_;                                               \
+    } while (0)
+#define TABLE_COS(table, u, c)                                                                         \
+    do {                                                                                               \
+        const double shifted_ = (u) + WISEI_TRIG_SHIFTER, f_ = (u) - (shifted_ - WISEI_TRIG_SHIFTER);   \
+        const double z_ = f_ * f_, sr_ = f_ * (TS1 + z_ * TS3), cr_ = 1.0 + z_ * TC2;                    \
+        int64_t m_;                                                                                    \
+        memcpy(&m_, &shifted_, sizeof m_);                                                             \
+        m_ = 2 * (m_ & (TABLE_N - 1));                                                                 \
+        (c) = (table)[m_] * cr_ - (table)[m_ + 1] * sr_;                                               \
+    } while (0)
+
+/* Whether two patches are the core's pair (a craft's, surface.c): the wing's 2 by 2 for its
+ * elevation alone and the hull's 4 by 2 in full, on the same axes. */
+static int craft_pair(const wise_sea_patch *p)
+{
+    return p[0].along == 2 && p[0].across == 2 && p[0].elevation_only && p[1].along == 4 && p[1].across == 2 &&
+           !p[1].elevation_only && p[0].ax == p[1].ax && p[0].ay == p[1].ay && p[0].bx == p[1].bx &&
+           p[0].by == p[1].by;
+}
+
+/* The core's pair of patches in one pass over the waves: patch_moments's operations for each,
+ * in the same order (the same values, to the sign of a zero), without the terms of the pairs
+ * that these rules do not have, and with what the two share (the wavenumber along and across
+ * the axes, the phase's time term) formed once. Each wave's phases and their seven table sines
+ * (the hull's centre, two along and one across with their sines; the wing's centre, one along
+ * and one across, cosines alone) come from one loop the compiler vectorises, the sums from a
+ * second. */
+static void craft_moments(const sea_ctx *s, double t, const wise_sea_patch *p, wise_sea_moments *out)
+{
+    const int st = s->stride;
+    const double *f = s->soa, *table = s->table;
+    const double *kx = f + F_KXT * st, *ky = f + F_KYT * st, *om = f + F_OMEGAT * st, *ph = f + F_PHASET * st,
+                 *a = f + F_A * st, *aux = f + F_AUX * st, *auy = f + F_AUY * st, *aw = f + F_AW * st,
+                 *aax = f + F_AAX * st, *aay = f + F_AAY * st, *aa = f + F_AA * st;
+    const half_rule ws = halve(2, p[0].length), wr = halve(2, p[0].width), hs = halve(4, p[1].length),
+                    hr = halve(2, p[1].width);
+    const double ax = p[1].ax, ay = p[1].ay, bx = p[1].bx, by = p[1].by, xw = p[0].x, yw = p[0].y, xh = p[1].x,
+                 yh = p[1].y;
+    const double ow = ws.offset[0], rw = wr.offset[0], oh0 = hs.offset[0], oh1 = hs.offset[1], rh = hr.offset[0];
+    /* the hull's cosines and sines at its centre (c0, s0), along (ca0, sa0, ca1, sa1) and across
+     * (cb, sb); the wing's cosines at its centre, along and across */
+    double c0[CHUNK], s0[CHUNK], ca0[CHUNK], sa0[CHUNK], ca1[CHUNK], sa1[CHUNK], cb[CHUNK], sb[CHUNK], wc[CHUNK],
+        wa[CHUNK], wb[CHUNK], acc[15][SUM_LANES], accw[SUM_LANES], sum[15];
+    wise_sea_moments mw = wise_sea_moments_default(), m = wise_sea_moments_default();
+    int q, i, l, k;
+    memset(acc, 0, sizeof acc);
+    memset(accw, 0, sizeof accw);
+    for (q = 0; q < st; q += CHUNK) {
+        for (i = 0; i < CHUNK; i++) {
+            const double A = kx[q + i] * ax + ky[q + i] * ay, B = kx[q + i] * bx + ky[q + i] * by,
+                         time = ph[q + i] - om[q + i] * t;
+            const double uh = (kx[q + i] * xh + ky[q + i] * yh) + time, uw = (kx[q + i] * xw + ky[q + i] * yw) + time;
+            TABLE_ONE(table, uh, c0[i], s0[i]);
+            TABLE_ONE(table, oh0 * A, ca0[i], sa0[i]);
+            TABLE_ONE(table, oh1 * A, ca1[i], sa1[i]);
+            TABLE_ONE(table, rh * B, cb[i], sb[i]);
+            TABLE_COS(table, uw, wc[i]);
+            TABLE_COS(table, ow * A, wa[i]);
+            TABLE_COS(table, rw * B, wb[i]);
+        }
+        for (i = 0; i < CHUNK; i += SUM_LANES)
+            for (l = 0; l < SUM_LANES; l++) {
+                const int j = q + i + l, e = i + l;
+                const double F = hs.weight2[0] * ca0[e] + hs.weight2[1] * ca1[e],
+                             G = hs.moment2[0] * sa0[e] + hs.moment2[1] * sa1[e], H = hr.weight2[0] * cb[e],
+                             K = hr.moment2[0] * sb[e], Fw = ws.weight2[0] * wa[e], Hw = wr.weight2[0] * wb[e];
+                const double FH = F * H, GH = G * H, FK = F * K, ct = c0[e], sT = s0[e];
+                const double rP = ct * FH, iP = sT * FH, rS = -(sT * GH), iS = ct * GH, rR = -(sT * FK), iR = ct * FK;
+                accw[l] += a[j] * (wc[e] * (Fw * Hw));
+                acc[0][l] += a[j] * rP;
+                acc[1][l] += a[j] * rS;
+                acc[2][l] += a[j] * rR;
+                acc[3][l] += aux[j] * rP;
+                acc[4][l] += auy[j] * rP;
+                acc[5][l] -= aw[j] * iP;
+                acc[6][l] += aux[j] * rS;
+                acc[7][l] += auy[j] * rS;
+                acc[8][l] -= aw[j] * iS;
+                acc[9][l] += aux[j] * rR;
+                acc[10][l] += auy[j] * rR;
+                acc[11][l] -= aw[j] * iR;
+                acc[12][l] += aax[j] * iP;
+                acc[13][l] += aay[j] * iP;
+                acc[14][l] += aa[j] * rP;
+            }
+    }
+    for (k = 0; k < 15; k++) {
+        sum[k] = acc[k][0];
+        for (l = 1; l < SUM_LANES; l++) sum[k] += acc[k][l];
+    }
+    mw.elevation = accw[0];
+    for (l = 1; l < SUM_LANES; l++) mw.elevation += accw[l];
+    m.elevation = sum[0];
+    m.elevation_along = sum[1];
+    m.elevation_across = sum[2];
+    m.velocity = (wise_vec3){sum[3], sum[4], sum[5]};
+    m.velocity_along = (wise_vec3){sum[6], sum[7], sum[8]};
+    m.velocity_across = (wise_vec3){sum[9], sum[10], sum[11]};
+    m.acceleration = (wise_vec3){sum[12], sum[13], sum[14]};
+    memcpy(&out[0], &mw, out[0].size < sizeof mw ? out[0].size : sizeof mw); /* the callers' sizes kept */
+    memcpy(&out[1], &m, out[1].size < sizeof m ? out[1].size : sizeof m);
+}
+
 static wise_status sea_patch(void *ctx, double t, int n, const wise_sea_patch *patches, wise_sea_moments *out)
 {
     int i;
+    if (n == 2 && craft_pair(patches)) {
+        craft_moments((const sea_ctx *)ctx, t, patches, out);
+        return WISE_OK;
+    }
     for (i = 0; i < n; i++) patch_moments((const sea_ctx *)ctx, t, &patches[i], &out[i]);
     return WISE_OK;
 }
