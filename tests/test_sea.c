@@ -7,8 +7,8 @@
  * distance from the origin. Over n waves of amplitude a_j, k_j <= k and w_j <= w, for a patch
  * within R of the origin and D of its centre, it is at most
  *     |d eta| <= sum a_j (1.5e-11 + 8 eps (k (R + D) + w t + 2 pi)),  eps = 2^-53,
- * the 1.5e-11 the table sines' error (3.8e-12 each, three factors a wave) and the sums'
- * rounding; the velocity's times w, the acceleration's times w^2, the offset moments' times D.
+ * the 1.5e-11 the table sines' error and the sums' rounding (the sines were within 3.8e-12
+ * each, three factors a wave; since the 16,384-entry table within 1.3e-12, the bound kept); the velocity's times w, the acceleration's times w^2, the offset moments' times D.
  * Within 1 km and 1e4 s that is below 1e-9 m and 1e-9 m/s, the tolerances held below (the
  * issue's), for the seas tried. */
 #include "testutil.h"
@@ -233,7 +233,7 @@ static void test_patch_of_one_wave(void **unused)
     assert_ok(wise_sea_eval_patch(&s, t, &p, &m));
     th = k * p.x - w * t;
     g = p.length / (2.0 * sqrt(3.0));
-    /* within the table sines' 3.8e-12 a factor (sea.c) */
+    /* within the table sines' 1.3e-12 a factor (sea.c), the bound kept from its 3.8e-12 */
     assert_close(m.elevation, a * cos(th) * cos(k * g), 1e-11 * a);
     assert_close(m.elevation_along, -a * g * sin(th) * sin(k * g), 1e-11 * a * g);
     assert_close(m.elevation_across, 0.0, 1e-15); /* crests across the patch */
