@@ -156,7 +156,8 @@ static int moments_equal(const wise_sea_moments *a, const wise_sea_moments *b)
 /* The core's pair of patches in one call (the wing's 2 by 2 for its elevation, the hull's 4 by 2
  * in full, on the same axes: the built-in sea sums both in one pass over the waves) gives the
  * same values as each patch alone, which test_patch_equals_points holds to the points; a pair
- * on other axes or rules too. For each of the five seas, 300 random pairs from 0 to 1e4 s
+ * on other axes or rules too; the wing's alone (a pass of its own) the elevation of the same
+ * patch's full sums. For each of the five seas, 300 random pairs from 0 to 1e4 s
  * within 1 km. */
 static void test_pair_equals_single(void **unused)
 {
@@ -179,8 +180,8 @@ static void test_pair_equals_single(void **unused)
         d.direction = 0.7 * (double)i;
         assert_ok(wise_sea_create(&d, &sea));
         for (j = 0; j < 300; j++) {
-            wise_sea_patch p[2];
-            wise_sea_moments two[2], one[2];
+            wise_sea_patch p[2], wing;
+            wise_sea_moments two[2], one[2], alone;
             const double t = 1e4 * rnd(&seed), off = 10.0 * (rnd(&seed) - 0.5);
             int k;
             p[1] = random_patch(&seed, 1e3);
@@ -197,11 +198,16 @@ static void test_pair_equals_single(void **unused)
             if (j % 10 == 9) p[0].ax += 1e-3; /* not the core's pair: summed one by one */
             if (j % 10 == 8) p[0].along = 3;
             for (k = 0; k < 2; k++) two[k] = one[k] = wise_sea_moments_default();
+            wing = p[0];
+            wing.elevation_only = 0; /* the general sums' elevation: the same operations */
+            alone = wise_sea_moments_default();
             assert_ok(sea.eval_patch(sea.ctx, t, 2, p, two));
             assert_ok(sea.eval_patch(sea.ctx, t, 1, &p[0], &one[0]));
             assert_ok(sea.eval_patch(sea.ctx, t, 1, &p[1], &one[1]));
+            assert_ok(sea.eval_patch(sea.ctx, t, 1, &wing, &alone));
             assert_true(moments_equal(&two[0], &one[0]));
             assert_true(moments_equal(&two[1], &one[1]));
+            assert_true(one[0].elevation == alone.elevation);
             assert_true(two[0].elevation != 0.0 && two[1].velocity_along.z != 0.0);
         }
         wise_sea_release(&sea);

@@ -427,7 +427,13 @@ static int craft_pair(const wise_sea_patch *p)
            p[0].by == p[1].by;
 }
 
-/* The core's pair of patches in one pass over the waves: patch_moments's operations for each,
+/* Whether a patch is the core's wing alone (2 by 2, its elevation alone). */
+static int craft_wing(const wise_sea_patch *p)
+{
+    return p[0].along == 2 && p[0].across == 2 && p[0].elevation_only;
+}
+
+/* The core's pair of patches (n 2), or the wing's alone (n 1), in one pass over the waves: patch_moments's operations for each,
  * in the same order (the same values, to the sign of a zero), without the terms of the pairs
  * that these rules do not have, and with what the two share (the wavenumber along and across
  * the axes, the phase's time term) formed once. Each wave's phases and their seven table sines
@@ -436,17 +442,18 @@ static int craft_pair(const wise_sea_patch *p)
  * loop of its own (table_sincos: short loops that the compiler vectorises without spilling
  * registers, 16 % faster than the phases and sines in one loop for 7 % more instructions), the
  * sums from a last. */
-static void craft_moments(const sea_ctx *s, double t, const wise_sea_patch *p, wise_sea_moments *out)
+static void craft_moments(const sea_ctx *s, double t, int n, const wise_sea_patch *p, wise_sea_moments *out)
 {
+    const wise_sea_patch *hp = &p[n - 1]; /* the hull's patch; the wing's when it is alone */
     const int st = s->stride;
     const double *f = s->soa, *table = s->table;
     const double *kx = f + F_KXT * st, *ky = f + F_KYT * st, *om = f + F_OMEGAT * st, *ph = f + F_PHASET * st,
                  *a = f + F_A * st, *aux = f + F_AUX * st, *auy = f + F_AUY * st, *aw = f + F_AW * st,
                  *aax = f + F_AAX * st, *aay = f + F_AAY * st, *aa = f + F_AA * st;
-    const half_rule ws = halve(2, p[0].length), wr = halve(2, p[0].width), hs = halve(4, p[1].length),
-                    hr = halve(2, p[1].width);
-    const double ax = p[1].ax, ay = p[1].ay, bx = p[1].bx, by = p[1].by, xw = p[0].x, yw = p[0].y, xh = p[1].x,
-                 yh = p[1].y;
+    const half_rule ws = halve(2, p[0].length), wr = halve(2, p[0].width), hs = halve(4, hp->length),
+                    hr = halve(2, hp->width);
+    const double ax = p[0].ax, ay = p[0].ay, bx = p[0].bx, by = p[0].by, xw = p[0].x, yw = p[0].y, xh = hp->x,
+                 yh = hp->y;
     const double ow = ws.offset[0], rw = wr.offset[0], oh0 = hs.offset[0], oh1 = hs.offset[1], rh = hr.offset[0];
     /* the seven phases (U), the hull's cosines and sines at its centre (c0, s0), along (ca0, sa0,
      * ca1, sa1) and across (cb, sb); the wing's cosines at its centre, along and across */
@@ -468,13 +475,22 @@ static void craft_moments(const sea_ctx *s, double t, const wise_sea_patch *p, w
             U[5][i] = ow * A;
             U[6][i] = rw * B;
         }
+        table_sincos(table, U[4], NULL, wc);
+        table_sincos(table, U[5], NULL, wa);
+        table_sincos(table, U[6], NULL, wb);
+        if (n == 1) { /* the wing's alone (a run's height events) */
+            for (i = 0; i < CHUNK; i += SUM_LANES)
+                for (l = 0; l < SUM_LANES; l++) {
+                    const int e = i + l;
+                    const double Fw = ws.weight2[0] * wa[e], Hw = wr.weight2[0] * wb[e];
+                    accw[l] += a[q + e] * (wc[e] * (Fw * Hw));
+                }
+            continue;
+        }
         table_sincos(table, U[0], s0, c0);
         table_sincos(table, U[1], sa0, ca0);
         table_sincos(table, U[2], sa1, ca1);
         table_sincos(table, U[3], sb, cb);
-        table_sincos(table, U[4], NULL, wc);
-        table_sincos(table, U[5], NULL, wa);
-        table_sincos(table, U[6], NULL, wb);
         for (i = 0; i < CHUNK; i += SUM_LANES)
             for (l = 0; l < SUM_LANES; l++) {
                 const int j = q + i + l, e = i + l;
@@ -515,14 +531,14 @@ static void craft_moments(const sea_ctx *s, double t, const wise_sea_patch *p, w
     m.velocity_across = (wise_vec3){sum[9], sum[10], sum[11]};
     m.acceleration = (wise_vec3){sum[12], sum[13], sum[14]};
     memcpy(&out[0], &mw, out[0].size < sizeof mw ? out[0].size : sizeof mw); /* the callers' sizes kept */
-    memcpy(&out[1], &m, out[1].size < sizeof m ? out[1].size : sizeof m);
+    if (n > 1) memcpy(&out[1], &m, out[1].size < sizeof m ? out[1].size : sizeof m);
 }
 
 static wise_status sea_patch(void *ctx, double t, int n, const wise_sea_patch *patches, wise_sea_moments *out)
 {
     int i;
-    if (n == 2 && craft_pair(patches)) {
-        craft_moments((const sea_ctx *)ctx, t, patches, out);
+    if ((n == 2 && craft_pair(patches)) || (n == 1 && craft_wing(patches))) {
+        craft_moments((const sea_ctx *)ctx, t, n, patches, out);
         return WISE_OK;
     }
     for (i = 0; i < n; i++) patch_moments((const sea_ctx *)ctx, t, &patches[i], &out[i]);
