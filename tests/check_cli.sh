@@ -53,8 +53,20 @@ rm -f "$dir/far.fmu"
 mv "$dir/far/tables/aero_cl.csv" "$dir/aero_cl.csv" && sed -i 's|^cl = tables/aero_cl.csv|cl = ../aero_cl.csv|' "$dir/far/craft.ini"
 expect 2 "'cl' = '../aero_cl.csv': a file of the craft's folder, without '..'" "$wise" fmu --out "$dir/far.fmu" --craft "$dir/far"
 sed -i 's|^mass = 3200 kg|mass = -1 kg|' "$dir/far/craft.ini"
-expect 2 "craft.ini:16: the mass must be positive" "$wise" fmu --out "$dir/far.fmu" --craft "$dir/far"
+expect 2 "craft.ini:18: the mass must be positive" "$wise" fmu --out "$dir/far.fmu" --craft "$dir/far"
 [ ! -e "$dir/far.fmu" ] && [ ! -e "$dir/far.fmu.part" ] || { echo "check-cli: a refused wise fmu left a file"; fails=$((fails + 1)); }
+# a craft's cruise is what trim, stability, aero and a start take when not told a speed or height
+expect 0 "airspeed: 35.000 m/s" "$wise" trim --craft petrel
+expect 0 "height: 0.6000 m" "$wise" trim --craft petrel
+expect 0 "airspeed: 30.000 m/s" "$wise" trim --craft petrel --speed 30
+expect 0 "V = 35 m/s, H = 0.6 m" "$wise" stability --craft petrel
+"$wise" craft new "$dir/nocruise" --from petrel > /dev/null && sed -i '/^cruise_/d' "$dir/nocruise/craft.ini"
+expect 2 "the craft gives no cruise ([craft] cruise_speed and cruise_height): give --speed and --height" "$wise" trim --craft "$dir/nocruise"
+expect 0 "alpha: 4.369 deg" "$wise" trim --craft "$dir/nocruise" --speed 35 --height 0.6
+expect 2 "give --speed and --height" "$wise" stability --craft "$dir/nocruise"
+expect 1 "gives no cruise ([craft] cruise_speed): say the airspeed with --speed V" "$wise" aero "$dir/nocruise" --out "$dir/nocruise-tables"
+printf '[craft]\nfile = nocruise\n[initial]\nkind = trim\n[run]\nend = 1\n' > "$dir/nocruise.scn"
+expect 2 "the craft gives no cruise" "$wise" run "$dir/nocruise.scn" --out "$dir/nocruise.csv"
 expect 0 "co-simulation FMU" "$wise" fmu --help
 expect 0 "fgfs --fg-aircraft=" "$wise" fgfs-aircraft --help
 expect 0 "fgfs-aircraft DIR" "$wise" --help

@@ -65,6 +65,25 @@ static void refused(const char *from, const char *to, wise_status want, long lin
     print_message("  refused: %s:%ld: %s\n", e.source, e.line, e.message);
 }
 
+/* A cruise given is the craft's (its definition's cruise_speed and cruise_height); none given is 0. */
+static void test_cruise(void **state)
+{
+    wise_design *d = NULL;
+    wise_craft_def def = wise_craft_def_default();
+    wise_error_info e;
+    (void)state;
+    assert_ok(parse_with(edited("title = A box with a wing", "title = A box\ncruise_speed = 108 km/h\ncruise_height = 0.8 m"),
+                         NULL, &d, &e));
+    assert_ok(wise_design_craft_def(d, &def));
+    assert_close(def.cruise_speed, 30, 1e-12);
+    assert_close(def.cruise_height, 0.8, 0);
+    wise_design_destroy(d);
+    assert_ok(parse_with(edited("title = A box with a wing", "title = A box"), NULL, &d, &e));
+    assert_ok(wise_design_craft_def(d, &def));
+    assert_true(def.cruise_speed == 0 && def.cruise_height == 0);
+    wise_design_destroy(d);
+}
+
 static void test_a_folder_of_ones_own(void **state)
 {
     wise_design *d;
@@ -160,6 +179,14 @@ static void test_refusals(void **state)
     refused("mesh = hull.obj", "", WISE_E_PARSE, -1, "needs mesh = FILE.obj");
     refused("[part wing]", "[part hull]", WISE_E_PARSE, -1, "the hull's parts come from [hull]");
     refused("thickness = 0.1 m", "", WISE_E_PARSE, -1, "needs corners and thickness");
+    refused("title = A box with a wing", "title = A box\ncruise_speed = 30 m/s", WISE_E_PARSE, 0,
+            "cruise_speed without cruise_height");
+    refused("title = A box with a wing", "title = A box\ncruise_height = 1 m", WISE_E_PARSE, 0,
+            "cruise_height without cruise_speed");
+    refused("title = A box with a wing", "title = A box\ncruise_speed = 0 m/s\ncruise_height = 1 m", WISE_E_PARSE, 4,
+            "cruise_speed");
+    refused("title = A box with a wing", "title = A box\ncruise_speed = 30 kg\ncruise_height = 1 m", WISE_E_PARSE, 4,
+            "cannot be in 'kg'");
     {
         /* a table whose axis does not increase */
         wise_design *d = NULL;
@@ -370,7 +397,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_a_folder_of_ones_own), cmocka_unit_test(test_two_engines),
-        cmocka_unit_test(test_refusals),             cmocka_unit_test(test_bad_meshes),
+        cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_cruise),             cmocka_unit_test(test_bad_meshes),
         cmocka_unit_test(test_wise8_three_ways),     cmocka_unit_test(test_options_vocabulary),
         cmocka_unit_test(test_parts),                cmocka_unit_test(test_files_read),
     };

@@ -55,6 +55,9 @@ R(wise_craft_create)
     d = wise_craft_def_default(); d.mass = NAN; S(wise_craft_create(&d, &c), WISE_E_NONFINITE);
     d = wise_craft_def_default(); d.mass = -1; S(wise_craft_create(&d, &c), WISE_E_MASS);
     d = wise_craft_def_default(); d.inertia.ixx = -1; S(wise_craft_create(&d, &c), WISE_E_INERTIA);
+    d = wise_craft_def_default(); d.cruise_speed = NAN; S(wise_craft_create(&d, &c), WISE_E_NONFINITE);
+    d = wise_craft_def_default(); d.cruise_speed = -1; S(wise_craft_create(&d, &c), WISE_E_RANGE);
+    d = wise_craft_def_default(); d.cruise_height = -0.1; S(wise_craft_create(&d, &c), WISE_E_RANGE);
     d = wise_craft_def_default(); d.g = 0; S(wise_craft_create(&d, &c), WISE_E_RANGE);
     d = wise_craft_def_default(); d.mass = INFINITY; S(wise_craft_create(&d, &c), WISE_E_NONFINITE);
 }
@@ -458,7 +461,15 @@ R(wise_trim)
     S(wise_trim(NULL, &q, &r, NULL), WISE_E_NULL);
     S(wise_trim(f->craft, NULL, &r, NULL), WISE_E_NULL);
     S(wise_trim(f->craft, &q, NULL, NULL), WISE_E_NULL);
-    q.airspeed = NAN; S(wise_trim(f->craft, &q, &r, f->state), WISE_E_NONFINITE);
+    q.airspeed = INFINITY; S(wise_trim(f->craft, &q, &r, f->state), WISE_E_NONFINITE);
+    q = wise_trim_request_default(); q.height = -INFINITY; S(wise_trim(f->craft, &q, &r, f->state), WISE_E_NONFINITE);
+    {   /* a craft with no cruise cannot take the request's default (NaN: the craft's cruise) */
+        wise_craft *bare = NULL;
+        assert_ok(wise_craft_create(NULL, &bare));
+        q = wise_trim_request_default(); S(wise_trim(bare, &q, &r, NULL), WISE_E_ARGUMENT);
+        q.airspeed = 30; S(wise_trim(bare, &q, &r, NULL), WISE_E_ARGUMENT); /* H still the cruise's */
+        wise_craft_destroy(bare);
+    }
     q = wise_trim_request_default(); q.kind = 7; S(wise_trim(f->craft, &q, &r, f->state), WISE_E_RANGE);
     q = wise_trim_request_default(); q.airspeed = -40; S(wise_trim(f->craft, &q, &r, f->state), WISE_E_RANGE);
     q = wise_trim_request_default(); q.size = sizeof q + 4; S(wise_trim(f->craft, &q, &r, f->state), WISE_E_SIZE);

@@ -320,10 +320,70 @@ static void test_set_craft_replaces_the_craft(void **state)
     assert_non_null(strstr(e.message, "takes craft or file, not both"));
 }
 
+/* A start that names no speed or height takes the craft's cruise: the Petrel's 35 m/s at H 0.6 m,
+ * trimmed or explicit; a craft that gives no cruise is refused with the reason. */
+static void test_start_at_the_crafts_cruise(void **state)
+{
+    static const char *const kinds[] = {"trim", "explicit"};
+    char text[256], dir[] = "/tmp/wise-nocruise-XXXXXX";
+    const wise_file *f;
+    wise_scenario *sc = NULL;
+    wise_error_info e = wise_error_info_default();
+    size_t i;
+    (void)state;
+    for (i = 0; i < 2; i++) {
+        wise_craft *c = NULL;
+        wise_state *st = NULL;
+        wise_vec3 v, p;
+        wise_craft_def d = wise_craft_def_default();
+        snprintf(text, sizeof text, "[craft]\ncraft = petrel\n[initial]\nkind = %s\n", kinds[i]);
+        assert_ok(wise_scenario_parse(text, strlen(text), "cruise.scn", &sc, &e));
+        assert_ok(wise_scenario_setup(sc, &c, &st));
+        assert_ok(wise_craft_get_def(c, &d));
+        assert_ok(wise_state_get_vel_body(st, &v));
+        assert_ok(wise_state_get_pos_ned(st, &p));
+        assert_close(sqrt(v.x * v.x + v.y * v.y + v.z * v.z), 35, 1e-9);
+        assert_close(-p.z - d.float_height, 0.6, 1e-9);
+        wise_state_destroy(st);
+        wise_craft_destroy(c);
+        wise_scenario_destroy(sc);
+    }
+    /* the Petrel's folder without its cruise */
+    assert_non_null(mkdtemp(dir));
+    for (i = 0; (f = wise_design_builtin_file("petrel", i)) != NULL; i++) {
+        char path[512], *copy = malloc(f->length + 1), *line;
+        FILE *out;
+        snprintf(path, sizeof path, "%s/%s", dir, f->name);
+        assert_non_null(out = fopen(path, "wb"));
+        memcpy(copy, f->data, f->length);
+        copy[f->length] = 0;
+        for (line = strtok(copy, "\n"); line; line = strtok(NULL, "\n"))
+            if (strncmp(line, "cruise_", 7) != 0) fprintf(out, "%s\n", line);
+        fclose(out);
+        free(copy);
+    }
+    snprintf(text, sizeof text, "[craft]\nfile = %s\n[initial]\nkind = trim\n", dir);
+    sc = (wise_scenario *)&sc;
+    assert_status(wise_scenario_parse(text, strlen(text), "nocruise.scn", &sc, &e), WISE_E_PARSE);
+    assert_null(sc);
+    print_message("  refused: %s\n", e.message);
+    assert_non_null(strstr(e.message, "the craft gives no cruise"));
+    snprintf(text, sizeof text, "[craft]\nfile = %s\n[initial]\nkind = trim\nspeed = 30\nheight = 0.5\n", dir);
+    assert_ok(wise_scenario_parse(text, strlen(text), "nocruise.scn", &sc, &e));
+    wise_scenario_destroy(sc);
+    for (i = 0; (f = wise_design_builtin_file("petrel", i)) != NULL; i++) {
+        char path[512];
+        snprintf(path, sizeof path, "%s/%s", dir, f->name);
+        remove(path);
+    }
+    remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_reader_refusals),
+        cmocka_unit_test(test_start_at_the_crafts_cruise),
         cmocka_unit_test(test_builtins_parse),
         cmocka_unit_test(test_takeoff),
         cmocka_unit_test(test_summary_keys),

@@ -180,7 +180,7 @@ static void test_trim_refusals(void **state)
     wise_trim_request r = wise_trim_request_default();
     wise_trim_result o = wise_trim_result_default();
     (void)state;
-    r.airspeed = NAN;
+    r.airspeed = INFINITY;
     assert_status(wise_trim(c, &r, &o, NULL), WISE_E_NONFINITE);
     r.airspeed = -3;
     assert_status(wise_trim(c, &r, &o, NULL), WISE_E_RANGE);
@@ -197,6 +197,51 @@ static void test_trim_refusals(void **state)
     wise_craft_destroy(c);
 }
 
+/* The request's default is the craft's own cruise ([craft] cruise_speed and cruise_height):
+ * the WiSE-8's 40 m/s at H 1.7 m (the thesis' Table 4.2), the Petrel's 35 m/s at 0.6 m, the same
+ * trim as asked for in numbers, to the bit; a speed or a height given keeps the other's default. */
+static void test_trim_at_the_crafts_cruise(void **state)
+{
+    static const char *const names[] = {"wise8", "petrel"};
+    static const double speed[] = {40, 35}, height[] = {1.7, 0.6};
+    int i;
+    (void)state;
+    for (i = 0; i < 2; i++) {
+        wise_craft *c = NULL;
+        wise_craft_def d = wise_craft_def_default();
+        wise_trim_request r = wise_trim_request_default();
+        wise_trim_result a = wise_trim_result_default(), b = wise_trim_result_default();
+        assert_ok(wise_craft_load(names[i], NULL, &c, NULL));
+        assert_ok(wise_craft_get_def(c, &d));
+        assert_close(d.cruise_speed, speed[i], 0);
+        assert_close(d.cruise_height, height[i], 0);
+        assert_true(isnan(r.airspeed) && isnan(r.height));
+        assert_ok(wise_trim(c, &r, &a, NULL));
+        assert_close(a.airspeed, speed[i], 0);
+        assert_close(a.height, height[i], 1e-12);
+        r.airspeed = speed[i];
+        r.height = height[i];
+        assert_ok(wise_trim(c, &r, &b, NULL));
+        assert_memory_equal(&a, &b, sizeof a);
+        r.height = NAN; /* the speed given, the height the cruise's */
+        assert_ok(wise_trim(c, &r, &b, NULL));
+        assert_memory_equal(&a, &b, sizeof a);
+        r = wise_trim_request_default();
+        r.kind = WISE_TRIM_REST; /* at rest neither applies */
+        assert_ok(wise_trim(c, &r, &b, NULL));
+        assert_close(b.airspeed, 0, 0);
+        wise_craft_destroy(c);
+    }
+    {
+        wise_craft *bare = NULL;
+        wise_trim_request r = wise_trim_request_default();
+        wise_trim_result o = wise_trim_result_default();
+        assert_ok(wise_craft_create(NULL, &bare));
+        assert_status(wise_trim(bare, &r, &o, NULL), WISE_E_ARGUMENT);
+        wise_craft_destroy(bare);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -207,6 +252,7 @@ int main(void)
         cmocka_unit_test(test_turn_trim),
         cmocka_unit_test(test_rest_trim),
         cmocka_unit_test(test_trim_refusals),
+        cmocka_unit_test(test_trim_at_the_crafts_cruise),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -54,7 +54,7 @@ int main(void)
     F(wise_craft_def, g, 'd'); F(wise_craft_def, limits.elevator_min, 'd'); F(wise_craft_def, limits.elevator_max, 'd');
     F(wise_craft_def, limits.aileron_min, 'd'); F(wise_craft_def, limits.aileron_max, 'd');
     F(wise_craft_def, limits.rudder_min, 'd'); F(wise_craft_def, limits.rudder_max, 'd');
-    F(wise_craft_def, hull_beam, 'd'); end();
+    F(wise_craft_def, hull_beam, 'd'); F(wise_craft_def, cruise_speed, 'd'); F(wise_craft_def, cruise_height, 'd'); end();
     S(wise_condition); F(wise_condition, size, 'z'); F(wise_condition, time, 'd'); V3(wise_condition, pos_ned);
     F(wise_condition, dcm, 'd'); F(wise_condition, airspeed, 'd'); F(wise_condition, height, 'd');
     F(wise_condition, water, 'd'); end();
@@ -75,7 +75,7 @@ int main(void)
     S(wise_trim_result); F(wise_trim_result, size, 'z'); F(wise_trim_result, alpha, 'd'); F(wise_trim_result, beta, 'd');
     F(wise_trim_result, theta, 'd'); F(wise_trim_result, phi, 'd'); F(wise_trim_result, turn_rate, 'd');
     F(wise_trim_result, height, 'd'); CTL(wise_trim_result, controls); F(wise_trim_result, thrust, 'd');
-    F(wise_trim_result, residual, 'd'); F(wise_trim_result, iterations, 'i'); end();
+    F(wise_trim_result, residual, 'd'); F(wise_trim_result, iterations, 'i'); F(wise_trim_result, airspeed, 'd'); end();
     S(wise_pilot_def); F(wise_pilot_def, size, 'z'); HOLD(wise_pilot_def, bank); HOLD(wise_pilot_def, sideslip);
     HOLD(wise_pilot_def, height); HOLD(wise_pilot_def, airspeed); HOLD(wise_pilot_def, heading);
     F(wise_pilot_def, rate, 'd'); F(wise_pilot_def, heading_kp, 'd'); F(wise_pilot_def, max_bank, 'd'); F(wise_pilot_def, max_pitch, 'd'); end();

@@ -69,15 +69,19 @@ typedef struct wise_craft_def {
     double hull_x;                /* body x of the centre of the hull's planing bottom, m */
     double hull_length;           /* the length of that bottom, m; with hull_beam its patch
                                      (0: the surface at the CG's point alone) */
+    /* --- since 0.3.0: the craft's design cruise, which a trim, a scenario's start and the
+     * tools take when not told a speed or height (0 speed: the craft gives none) --- */
+    double cruise_speed;          /* airspeed, m/s, >= 0 */
+    double cruise_height;         /* H, m, >= 0 */
 } wise_craft_def;
 
 /* A definition with safe defaults: 1 kg, unit inertia, zero inertia rate, S = c = b = 1 m,
- * float_height 0, quat_gain 1 /s, g = g0, controls within +-30 deg. */
+ * float_height 0, quat_gain 1 /s, g = g0, controls within +-30 deg, no cruise. */
 WISE_API wise_craft_def wise_craft_def_default(void);
 
 /* Creates a craft from def (NULL: the defaults) with empty model slots and the ISA atmosphere.
  * Errors: WISE_E_NULL (out), WISE_E_SIZE, WISE_E_NONFINITE, WISE_E_MASS, WISE_E_INERTIA (not
- * positive definite), WISE_E_RANGE (negative lengths or gain, g <= 0, min > max), WISE_E_NOMEM.
+ * positive definite), WISE_E_RANGE (negative lengths, gain or cruise, g <= 0, min > max), WISE_E_NOMEM.
  * *out is set to NULL on failure. */
 WISE_API wise_status wise_craft_create(const wise_craft_def *def, wise_craft **out);
 

@@ -35,8 +35,8 @@ typedef enum wise_trim_kind {
 typedef struct wise_trim_request {
     size_t size;        /* sizeof(wise_trim_request) */
     int kind;           /* a wise_trim_kind */
-    double airspeed;    /* m/s (level, turn) */
-    double height;      /* H, m (level, turn) */
+    double airspeed;    /* m/s (level, turn); NaN: the craft's cruise (wise_craft_def) */
+    double height;      /* H, m (level, turn); NaN: the craft's cruise height */
     double turn_rate;   /* rad/s, positive to the right (turn; 0: use bank) */
     double bank;        /* rad, positive right wing down (turn, when turn_rate is 0) */
     double mass;        /* kg; 0: the craft's design mass */
@@ -77,12 +77,14 @@ typedef struct wise_trim_result {
     /* --- since 0.2.0 --- */
     int limit;              /* a wise_trim_limit: what held the best attempt at its limit */
     int limit_side;         /* -1 at its lower limit, +1 at its upper, 0 none */
+    /* --- since 0.3.0 --- */
+    double airspeed;        /* m/s: the request's or the craft's cruise (0 at rest) */
 } wise_trim_result;
 
 /* The static name of a wise_trim_limit ("elevator", "power", ...); "none"; "unknown" otherwise. */
 WISE_API const char *wise_trim_limit_name(int limit);
 
-/* Defaults: level, 40 m/s, H 1.7 m, design mass, tolerance 1e-9 m/s^2, 60 iterations, alpha
+/* Defaults: level, at the craft's cruise speed and height (NaN), design mass, tolerance 1e-9 m/s^2, 60 iterations, alpha
  * from -8 to 16 deg. */
 WISE_API wise_trim_request wise_trim_request_default(void);
 
@@ -92,7 +94,8 @@ WISE_API wise_trim_result wise_trim_result_default(void);
 /* Trims the craft. The result is written in every case once the request is valid: the best
  * attempt, its residual, and (on WISE_E_SATURATED or WISE_E_NOSOLUTION) which unknown held it at
  * which limit; state (may be NULL) receives the trimmed state on success only. Errors:
- * WISE_E_NULL, WISE_E_SIZE, WISE_E_NONFINITE, WISE_E_RANGE (airspeed <= 0 for flight, H < 0,
+ * WISE_E_NULL, WISE_E_SIZE, WISE_E_ARGUMENT (speed or height NaN for a craft with no cruise),
+ * WISE_E_NONFINITE, WISE_E_RANGE (airspeed <= 0 for flight, H < 0,
  * mass < 0, unknown kind, alpha_min >= alpha_max, |bank| >= 1.4 rad for a turn given by its
  * bank), WISE_E_SATURATED (a control or power at its
  * limit without balance),

@@ -149,7 +149,7 @@ wise_status wise_height_stability_trim(const wise_craft *craft, const wise_trim_
     if (req->size >= offsetof(wise_trim_request, kind) + sizeof(int) && req->kind != WISE_TRIM_LEVEL)
         return WISE_E_ARGUMENT;
     if ((st = wise_state_create(craft, &s)) != WISE_OK) return st;
-    if ((st = wise_trim(craft, req, &res, s)) == WISE_OK && (st = probe_of(craft, req->airspeed, &p)) == WISE_OK) {
+    if ((st = wise_trim(craft, req, &res, s)) == WISE_OK && (st = probe_of(craft, res.airspeed, &p)) == WISE_OK) {
         p.elevator = res.controls.elevator;
         st = point(&p, res.alpha, res.height, &t.point);
     }

@@ -16,8 +16,8 @@ wise_trim_request wise_trim_request_default(void)
     memset(&r, 0, sizeof r);
     r.size = sizeof r;
     r.kind = WISE_TRIM_LEVEL;
-    r.airspeed = 40.0;
-    r.height = 1.7;
+    r.airspeed = NAN; /* the craft's cruise */
+    r.height = NAN;
     r.tolerance = 1e-9;
     r.max_iterations = 60;
     r.alpha_min = -8.0 * WISEI_DEG; /* the WiSE-8's tables (Table D.1) span these */
@@ -218,6 +218,22 @@ static wise_status newton(const problem *pb, double *z, double *best, int *iters
     return WISE_OK;
 }
 
+/* A speed or height not given (NaN) is the craft's cruise; at rest neither applies. Only NaN
+ * stands for "not given": an infinity stays an error for check(). */
+static wise_status cruise(const wise_craft *c, wise_trim_request *q)
+{
+    int speed = isnan(q->airspeed), height = isnan(q->height);
+    if (q->kind == WISE_TRIM_REST) {
+        if (speed) q->airspeed = 0.0;
+        if (height) q->height = 0.0;
+        return WISE_OK;
+    }
+    if ((speed || height) && !(c->def.cruise_speed > 0.0)) return WISE_E_ARGUMENT;
+    if (speed) q->airspeed = c->def.cruise_speed;
+    if (height) q->height = c->def.cruise_height;
+    return WISE_OK;
+}
+
 static wise_status check(const wise_craft *c, const wise_trim_request *q)
 {
     if (!isfinite(q->airspeed) || !isfinite(q->height) || !isfinite(q->turn_rate) || !isfinite(q->bank) ||
@@ -248,7 +264,7 @@ wise_status wise_trim(const wise_craft *craft, const wise_trim_request *user, wi
     if (!craft || !user || !result) return WISE_E_NULL;
     if (!WISEI_TAKE(wise_trim_request, &rq, user) || !WISEI_SIZE_OK(wise_trim_result, result->size))
         return WISE_E_SIZE;
-    if ((st = check(craft, req)) != WISE_OK) return st;
+    if ((st = cruise(craft, &rq)) != WISE_OK || (st = check(craft, req)) != WISE_OK) return st;
     pb.craft = craft;
     pb.req = req;
     pb.mass = req->mass > 0.0 ? req->mass : craft->def.mass;
@@ -263,6 +279,7 @@ wise_status wise_trim(const wise_craft *craft, const wise_trim_request *user, wi
     out.phi = ev.cond.euler.phi;
     out.turn_rate = turn;
     out.height = ev.cond.height;
+    out.airspeed = req->kind == WISE_TRIM_REST ? 0.0 : req->airspeed;
     out.controls = s.controls;
     out.thrust = ev.forces.slot[WISE_SLOT_PROP].force.x;
     out.residual = best;

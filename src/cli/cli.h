@@ -50,6 +50,9 @@ void cli_progress_end(cli_progress *p);
 void cli_print_craft_help(FILE *f);
 int cli_craft_options(const cli_option *opts, int nopts, wise_craft_options *out);
 int cli_craft(const cli_option *opts, int nopts, wise_craft **out);
+/* A speed or height not given (NaN) becomes the craft's cruise (m/s, m); prints why not (the craft
+ * gives none) and returns 0. */
+int cli_cruise(const wise_craft *craft, double *speed, double *height);
 
 /* --craft NAME|DIR on a command that flies a scenario: the scenario flies that craft (prints
  * why not and returns 0). */

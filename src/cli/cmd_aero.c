@@ -10,7 +10,8 @@
 #define DEG (3.14159265358979323846 / 180.0)
 
 static const char aero_help[] =
-    "usage: wise aero CRAFT|FILE [--out DIR] [--force] [--alpha FROM:TO:STEP] [--heights H1,H2,...]\n"
+    "usage: wise aero CRAFT|FILE [--out DIR] [--force] [--speed V] [--alpha FROM:TO:STEP]\n"
+    "                 [--heights H1,H2,...]\n"
     "\n"
     "Computes a craft's ground-effect aerodynamics from its lifting surfaces by a vortex lattice with\n"
     "the ground as a mirror plane parallel to the free stream, and writes aero_cl.csv, aero_cd.csv,\n"
@@ -25,6 +26,8 @@ static const char aero_help[] =
     "  --out DIR             the folder the tables go to (default: the craft's folder, or the\n"
     "                        current one for a FILE; a shipped craft needs one)\n"
     "  --force               replace tables already there\n"
+    "  --speed V             a craft's airspeed, m/s, for the profile drag's Reynolds number and\n"
+    "                        the rate derivatives (default: its [craft] cruise_speed)\n"
     "  --alpha FROM:TO:STEP  the angles of attack, deg (default -2:16:2)\n"
     "  --heights LIST        the heights H, m, increasing, comma-separated (default\n"
     "                        0,0.25,0.5,0.75,1,1.5,2,2.5,3,4,6,10)\n";
@@ -59,9 +62,10 @@ static int height_axis(const char *t, double *h, size_t *n)
     return *n >= 2;
 }
 
-/* The lattice of a craft (a shipped name, a folder or its craft.ini) or of a lattice file; *dir
- * gets the craft's folder when it is one. Prints why not and returns 0. */
-static int open_lattice(const char *what, wise_lattice **out, int *is_folder, int *rates)
+/* The lattice of a craft (a shipped name, a folder or its craft.ini) or of a lattice file, at
+ * speed (m/s; 0: the craft's cruise); *is_folder says whether it is a folder, *rates the craft's
+ * reading of its rate derivatives. Prints why not and returns 0. */
+static int open_lattice(const char *what, double speed, wise_lattice **out, int *is_folder, int *rates)
 {
     wise_error_info err = wise_error_info_default();
     wise_design *d = NULL;
@@ -70,17 +74,31 @@ static int open_lattice(const char *what, wise_lattice **out, int *is_folder, in
     size_t n = strlen(what);
     int lattice_file = n > 4 && strcmp(what + n - 4, ".ini") == 0 && (n < 9 || strcmp(what + n - 9, "craft.ini") != 0);
     *is_folder = !lattice_file && stat(what, &sb) == 0 && S_ISDIR(sb.st_mode);
-    if (lattice_file) st = wise_lattice_load(what, out, &err);
-    else if ((st = wise_design_open(what, &d, &err)) == WISE_OK) st = wise_design_lattice(d, 40.0, out, &err);
     *rates = WISE_RATES_PER_RAD_S;
-    if (st == WISE_OK && d) { /* the derivatives are printed in the craft's own reading of its rates */
+    if (lattice_file && speed > 0) {
+        cli_error("%s: a surfaces file gives its airspeed in [reference]; --speed is for a craft\n", what);
+        return 0;
+    }
+    if (lattice_file) st = wise_lattice_load(what, out, &err);
+    else if ((st = wise_design_open(what, &d, &err)) == WISE_OK) {
+        /* the derivatives are printed in the craft's own reading of its rates, and the profile
+         * drag's Reynolds number is the cruise's unless told */
         wise_craft_options opt = wise_craft_options_default();
         wise_craft *c = NULL;
         wise_craft_info info = wise_craft_info_default();
+        wise_craft_def def = wise_craft_def_default();
         opt.hydro = WISE_HYDRO_NONE;
-        if (wise_design_build(d, &opt, &c, NULL) == WISE_OK && wise_craft_get_info(c, &info) == WISE_OK)
+        if ((st = wise_design_build(d, &opt, &c, &err)) == WISE_OK && (st = wise_craft_get_info(c, &info)) == WISE_OK &&
+            (st = wise_craft_get_def(c, &def)) == WISE_OK)
             *rates = info.rates;
         wise_craft_destroy(c);
+        if (st == WISE_OK && !(speed > 0)) speed = def.cruise_speed;
+        if (st == WISE_OK && !(speed > 0)) {
+            cli_error("%s gives no cruise ([craft] cruise_speed): say the airspeed with --speed V\n", what);
+            wise_design_destroy(d);
+            return 0;
+        }
+        if (st == WISE_OK) st = wise_design_lattice(d, speed, out, &err);
     }
     wise_design_destroy(d);
     if (st == WISE_OK) return 1;
@@ -91,11 +109,13 @@ static int open_lattice(const char *what, wise_lattice **out, int *is_folder, in
 
 int cmd_aero(int argc, char **argv)
 {
-    cli_option o[] = {{"out", 1, NULL}, {"force", 0, NULL}, {"alpha", 1, NULL}, {"heights", 1, NULL}, {"help", 0, NULL}};
+    cli_option o[] = {{"out", 1, NULL}, {"force", 0, NULL}, {"alpha", 1, NULL}, {"heights", 1, NULL}, {"help", 0, NULL},
+                      {"speed", 1, NULL}};
     const int n = (int)(sizeof o / sizeof o[0]);
     const char *pos[1], *dir;
     double alpha[256], height[256] = {0, 0.25, 0.5, 0.75, 1, 1.5, 2, 2.5, 3, 4, 6, 10};
     size_t na = 0, nh = 12, panels = 0, i, raised = 0;
+    double speed = 0;
     int npos;
     wise_lattice *lat = NULL;
     wise_aero_derivatives der;
@@ -117,7 +137,8 @@ int cmd_aero(int argc, char **argv)
     } else
         for (na = 0; na < 10; na++) alpha[na] = (-2.0 + 2.0 * (double)na) * DEG;
     if (cli_get(o, n, "heights") && !height_axis(cli_get(o, n, "heights"), height, &nh)) return 2;
-    if (!open_lattice(pos[0], &lat, &folder, &rates)) return 1;
+    if (cli_get(o, n, "speed") && !cli_number(cli_get(o, n, "speed"), "speed", 1, 400, &speed)) return 2;
+    if (!open_lattice(pos[0], speed, &lat, &folder, &rates)) return 1;
     dir = cli_get(o, n, "out");
     if (!dir && folder) dir = pos[0];
     else if (!dir && strlen(pos[0]) > 4 && strcmp(pos[0] + strlen(pos[0]) - 4, ".ini") == 0) dir = ".";

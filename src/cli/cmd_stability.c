@@ -16,8 +16,8 @@ static const char stab_help[] =
     "and H, the longitudinal roots there with and without the height's coupling, and a verdict naming\n"
     "where the margin is negative.\n"
     "\n"
-    "  --speed V             airspeed of the map and the trim, m/s (default 40)\n"
-    "  --height H            the trim's height H, m (default 1.7)\n"
+    "  --speed V             airspeed of the map and the trim, m/s (default the craft's cruise)\n"
+    "  --height H            the trim's height H, m (default the craft's cruise height)\n"
     "  --mass M              the trim's mass, kg (default the craft's)\n";
 
 static void print_roots(const char *title, const double *re, const double *im)
@@ -40,7 +40,7 @@ int cmd_stability(int argc, char **argv)
     const char *pos[1];
     static const double hs[] = {0, 0.25, 0.5, 1, 1.5, 2, 2.5, 3};
     enum { NA = 9, NH = sizeof hs / sizeof hs[0] };
-    double al[NA], V = 40, amin = 1e9, amax = -1e9, hmin = 1e9, hmax = -1e9, worst = 1e9, wa = 0, wh = 0;
+    double al[NA], V = NAN, amin = 1e9, amax = -1e9, hmin = 1e9, hmax = -1e9, worst = 1e9, wa = 0, wh = 0;
     wise_height_stability map[NA * NH];
     wise_trim_request r = wise_trim_request_default();
     wise_stability_trim t = wise_stability_trim_default();
@@ -56,8 +56,12 @@ int cmd_stability(int argc, char **argv)
     if (cli_get(o, n, "speed") && !cli_number(cli_get(o, n, "speed"), "speed", 1, 100, &V)) return 2;
     if (cli_get(o, n, "height") && !cli_number(cli_get(o, n, "height"), "height", 0, 50, &r.height)) return 2;
     if (cli_get(o, n, "mass") && !cli_number(cli_get(o, n, "mass"), "mass", 100, 100000, &r.mass)) return 2;
-    r.airspeed = V;
     if (!cli_craft(o, n, &craft)) return 2;
+    if (!cli_cruise(craft, &V, &r.height)) {
+        wise_craft_destroy(craft);
+        return 2;
+    }
+    r.airspeed = V;
     for (i = 0; i < NA; i++) al[i] = (-2.0 + 2.0 * i) * DEG;
     if ((st = wise_height_stability_map(craft, V, al, NA, hs, NH, map)) != WISE_OK) {
         cli_error("the map failed: %s\n", wise_status_str(st));

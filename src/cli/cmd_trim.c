@@ -10,8 +10,9 @@ static const char trim_help[] =
     "usage: wise trim [--speed V] [--height H] [--mass M] [--turn-rate DEG_S | --bank DEG | --rest]\n"
     "       wise modes [the same options]\n"
     "\n"
-    "Trims the craft (--craft; the default one otherwise): straight level flight at airspeed V (m/s, default 40) and height H (m above\n"
-    "the floating height, default 1.7), a steady coordinated level turn at a turn rate (deg/s,\n"
+    "Trims the craft (--craft; the default one otherwise): straight level flight at airspeed V (m/s)\n"
+    "and height H (m above the floating height), by default the craft's cruise ([craft]\n"
+    "cruise_speed and cruise_height), a steady coordinated level turn at a turn rate (deg/s,\n"
     "positive right) or bank (deg), or floating at rest (--rest). Prints one 'label: value unit'\n"
     "line per result; 'wise modes' then prints the craft's modes about that trim.\n"
     "\n"
@@ -29,6 +30,8 @@ static void print_trim(const wise_trim_request *r, const wise_trim_result *o)
         printf("height: %.4f m\n", cli_z(o->height, 4));
         printf("theta: %.3f deg\n", cli_z(o->theta / DEG, 3));
     } else {
+        printf("airspeed: %.3f m/s\n", cli_z(r->airspeed, 3));
+        printf("height: %.4f m\n", cli_z(r->height, 4));
         printf("alpha: %.3f deg\n", cli_z(o->alpha / DEG, 3));
         printf("theta: %.3f deg\n", cli_z(o->theta / DEG, 3));
         if (r->kind == WISE_TRIM_TURN) {
@@ -75,18 +78,24 @@ static void print_modes(const wise_mode *m, size_t n)
 
 /* The craft with the built-in pilot's proportional and rate terms closed around it (its
  * integrators left out: they only trim the steady state), at the trim: A + B K, where K holds
- * the bank, sideslip, pitch-through-height and airspeed loops at q_ref (the trim's 40 m/s). */
+ * the bank, sideslip, pitch-through-height and airspeed loops of the craft's own pilot
+ * ([pilot]), the surfaces' loops scaled by q_ref / q at the trim as the pilot scales them. */
 static int print_pilot_roots(const wise_craft *craft, const wise_state *s)
 {
     enum { NX = WISE_LINEAR_NX, NU = WISE_LINEAR_NU };
-    double a[NX * NX], b[NX * NU], k[NU * NX], acl[NX * NX], re[NX], im[NX], V, u0, w0;
+    double a[NX * NX], b[NX * NU], k[NU * NX], acl[NX * NX], re[NX], im[NX], V, u0, w0, q, scale;
     wise_pilot_def d = wise_pilot_def_default();
+    wise_condition c = wise_condition_default();
     wise_vec3 v;
     int i, j, n;
-    if (wise_linearize(craft, s, a, b) != WISE_OK || wise_state_get_vel_body(s, &v) != WISE_OK) return 0;
+    if (wise_linearize(craft, s, a, b) != WISE_OK || wise_state_get_vel_body(s, &v) != WISE_OK ||
+        wise_craft_pilot_def(craft, &d) != WISE_OK || wise_craft_condition(craft, s, &c) != WISE_OK)
+        return 0;
     u0 = v.x;
     w0 = v.z;
     V = sqrt(u0 * u0 + v.y * v.y + w0 * w0);
+    q = 0.5 * c.air.density * c.airspeed * c.airspeed;
+    scale = fmin(fmax(d.q_ref / q, 1.0 / d.max_gain_scale), d.max_gain_scale);
     memset(k, 0, sizeof k);
     /* elevator (positive nose down): kp (theta - theta_cmd) + kq q, theta_cmd = height_kp dz +
      * height_kd dz' (H = -z), with dz' the linear model's own z row */
@@ -105,7 +114,7 @@ static int print_pilot_roots(const wise_craft *craft, const wise_state *s)
     for (i = 0; i < NX; i++)
         for (j = 0; j < NX; j++) {
             double sum = a[i * NX + j];
-            for (n = 0; n < NU; n++) sum += b[i * NU + n] * k[n * NX + j];
+            for (n = 0; n < NU; n++) sum += b[i * NU + n] * (n < 3 ? scale : 1.0) * k[n * NX + j]; /* power: unscaled */
             acl[i * NX + j] = sum;
         }
     if (wise_eigenvalues(acl, NX, re, im) != WISE_OK) return 0;
@@ -179,6 +188,10 @@ int cmd_trim(int argc, char **argv, int modes)
         r.kind = WISE_TRIM_REST;
     }
     if (!cli_craft(o, n, &craft)) return 2;
+    if (r.kind != WISE_TRIM_REST && !cli_cruise(craft, &r.airspeed, &r.height)) {
+        wise_craft_destroy(craft);
+        return 2;
+    }
     wise_state_create(craft, &s);
     st = wise_trim(craft, &r, &res, s);
     if (st != WISE_OK) {

@@ -1,5 +1,6 @@
 /* The craft options shared by the commands: --craft NAME|DIR and the option words, which come
  * from the library's one vocabulary (design.h). */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
@@ -143,5 +144,18 @@ int cli_scenario_craft(const cli_option *opts, int nopts, wise_scenario *sc)
         craft_error(what, &e, st);
         return 0;
     }
+    return 1;
+}
+
+int cli_cruise(const wise_craft *craft, double *speed, double *height)
+{
+    wise_craft_def d = wise_craft_def_default();
+    if (!isnan(*speed) && !isnan(*height)) return 1;
+    if (wise_craft_get_def(craft, &d) != WISE_OK || !(d.cruise_speed > 0)) {
+        cli_error("the craft gives no cruise ([craft] cruise_speed and cruise_height): give --speed and --height\n");
+        return 0;
+    }
+    if (isnan(*speed)) *speed = d.cruise_speed;
+    if (isnan(*height)) *height = d.cruise_height;
     return 1;
 }

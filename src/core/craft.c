@@ -58,11 +58,11 @@ static wise_status load_def(wise_craft *c, const wise_craft_def *user)
         !isfinite(def->chord) || !isfinite(def->span) || !isfinite(def->float_height) ||
         !isfinite(def->quat_gain) || !isfinite(def->g) || !limits_finite(&def->limits) ||
         !isfinite(def->hull_beam) || !isfinite(def->wing_x) || !isfinite(def->hull_x) ||
-        !isfinite(def->hull_length))
+        !isfinite(def->hull_length) || !isfinite(def->cruise_speed) || !isfinite(def->cruise_height))
         return WISE_E_NONFINITE;
     if (!(def->mass > 0.0)) return WISE_E_MASS;
     if (def->wing_area < 0.0 || def->chord < 0.0 || def->span < 0.0 || def->quat_gain < 0.0 || def->hull_beam < 0.0 || def->hull_length < 0.0 ||
-        !(def->g > 0.0) || !limits_ordered(&def->limits))
+        def->cruise_speed < 0.0 || def->cruise_height < 0.0 || !(def->g > 0.0) || !limits_ordered(&def->limits))
         return WISE_E_RANGE;
     c->def = *def;
     wisei_inertia_matrix(&def->inertia, &c->inertia);

@@ -91,8 +91,14 @@ static wise_status sec_craft(design_reader *r, const wisei_ini_line *l)
         dst = d->source, cap = sizeof d->source;
     } else if (strcmp(k, "air") == 0) {
         return wisei_ini_choice(l, air, &d->sea_level);
+    } else if (strcmp(k, "cruise_speed") == 0) {
+        wisei_design_mark(r, K_CRUISE_SPEED);
+        return wisei_ini_quantity(l, 1, wisei_unit_speed, 0.1, 400, &d->def.cruise_speed);
+    } else if (strcmp(k, "cruise_height") == 0) {
+        wisei_design_mark(r, K_CRUISE_HEIGHT);
+        return wisei_ini_quantity(l, 1, wisei_unit_length, 0, 1000, &d->def.cruise_height);
     } else {
-        return wisei_ini_fail(l, "unknown key '%s' in [craft] (name, title, source, air)", k);
+        return wisei_ini_fail(l, "unknown key '%s' in [craft] (name, title, source, air, cruise_speed, cruise_height)", k);
     }
     if (strlen(l->value) >= cap) return wisei_ini_fail(l, "'%s' is longer than %zu characters", k, cap - 1);
     strcpy(dst, l->value);
@@ -455,6 +461,10 @@ static wise_status check(design_reader *r)
         if ((st = wisei_surface_finish(&d->surface[i], msg, sizeof msg)) != WISE_OK)
             return wisei_fail(r->err, st, r->source, d->surface_line[i], "%s", msg);
     }
+    if (!(r->given & (1ull << K_CRUISE_SPEED)) != !(r->given & (1ull << K_CRUISE_HEIGHT)))
+        return wisei_fail(r->err, WISE_E_PARSE, r->source, 0, "[craft] gives %s without %s: a cruise is both",
+                          r->given & (1ull << K_CRUISE_SPEED) ? "cruise_speed" : "cruise_height",
+                          r->given & (1ull << K_CRUISE_SPEED) ? "cruise_height" : "cruise_speed");
     if (!(r->given & (1ull << K_COCKPIT))) d->cockpit = (wise_vec3){0.25 * d->def.chord, 0, -0.1 * d->def.span};
     /* the wing's patch of the surface is centred at the MAC's mid-chord, (0.5 - xcg) c behind the CG */
     d->def.wing_x = -(0.5 - d->xcg) * d->def.chord;
@@ -464,7 +474,7 @@ static wise_status check(design_reader *r)
          * are the file's faults */
         wise_lattice *lat = NULL;
         wise_error_info e = wise_error_info_default();
-        st = wise_design_lattice(d, 40.0, &lat, &e);
+        st = wise_design_lattice(d, 40.0, &lat, &e); /* any airspeed: the check reads the geometry */
         wise_lattice_destroy(lat);
         if (st != WISE_OK) return wisei_fail(r->err, st, r->source, 0, "%s", e.message);
     }

@@ -6,7 +6,7 @@
 #include "ini.h"
 
 /* The keys every craft file gives. */
-enum { K_NAME, K_MASS, K_XCG, K_INERTIA, K_AREA, K_CHORD, K_SPAN, K_ELEVATOR, K_AILERON, K_RUDDER, K_AERO, K_COUNT, K_COCKPIT = 40 };
+enum { K_NAME, K_MASS, K_XCG, K_INERTIA, K_AREA, K_CHORD, K_SPAN, K_ELEVATOR, K_AILERON, K_RUDDER, K_AERO, K_COUNT, K_COCKPIT = 40, K_CRUISE_SPEED = 41, K_CRUISE_HEIGHT = 42 };
 
 typedef struct design_reader {
     wise_design *d;

@@ -371,8 +371,8 @@ static void defaults(wise_scenario *s)
     s->mass = 0.0;
     s->opt = wise_craft_options_default();
     s->init = SC_INIT_REST;
-    s->speed = 40.0;
-    s->height = 1.7;
+    s->speed = NAN; /* the craft's cruise */
+    s->height = NAN;
     wisei_scenario_env_defaults(s);
 }
 
@@ -381,7 +381,7 @@ static wise_status check(reader *rd)
 {
     wise_scenario *s = rd->s;
     rd->line = 0;
-    if (s->init == SC_INIT_TRIM && !(s->speed > 0.0)) return FAIL("a trimmed start needs speed > 0");
+    if (s->init == SC_INIT_TRIM && !isnan(s->speed) && !(s->speed > 0.0)) return FAIL("a trimmed start needs speed > 0");
     if (s->init == SC_INIT_TRIM && s->turn && s->turn_rate == 0.0 && s->bank == 0.0)
         return FAIL("a trimmed turn needs turn_rate or bank");
     if (s->hold[SC_HOLD_HEADING].enabled && !s->hold[SC_HOLD_BANK].enabled)
@@ -407,6 +407,11 @@ static wise_status check_limits(reader *rd, const wise_craft_def *d)
     const double hi[3] = {d->limits.elevator_max, d->limits.aileron_max, d->limits.rudder_max};
     const wise_scenario *s = rd->s;
     size_t c, i;
+    if (s->init != SC_INIT_REST && (isnan(s->speed) || isnan(s->height)) && !(d->cruise_speed > 0.0)) {
+        rd->line = 0;
+        return FAIL("[initial] kind = %s needs speed and height: the craft gives no cruise ([craft] cruise_speed)",
+                    s->init == SC_INIT_TRIM ? "trim" : "explicit");
+    }
     for (c = 0; c < 3; c++)
         for (i = 0; i < s->ch[c].n; i++)
             if (s->ch[c].v[i] < lo[c] - 1e-11 || s->ch[c].v[i] > hi[c] + 1e-11) {

@@ -235,7 +235,7 @@ static wise_status build(const wise_scenario *sc, wise_craft **craft, wise_state
     }
     if (sc->init == SC_INIT_TRIM) {
         q.kind = sc->turn ? WISE_TRIM_TURN : WISE_TRIM_LEVEL;
-        q.airspeed = sc->speed;
+        q.airspeed = sc->speed; /* NaN: the craft's cruise, which the reader checked it has */
         q.height = sc->height;
         q.turn_rate = sc->turn_rate;
         q.bank = sc->bank;
@@ -244,9 +244,10 @@ static wise_status build(const wise_scenario *sc, wise_craft **craft, wise_state
     }
     {
         wise_euler e = {sc->phi, sc->theta, sc->psi};
-        wise_vec3 v = {sc->speed * cos(sc->alpha), 0.0, sc->speed * sin(sc->alpha)};
+        double V = isnan(sc->speed) ? d.cruise_speed : sc->speed, H = isnan(sc->height) ? d.cruise_height : sc->height;
+        wise_vec3 v = {V * cos(sc->alpha), 0.0, V * sin(sc->alpha)};
         if ((st = wise_state_set_mass(*state, sc->mass > 0 ? sc->mass : d.mass)) != WISE_OK ||
-            (st = wise_state_set_pos_ned(*state, v3(0, 0, -(sc->height + d.float_height)))) != WISE_OK ||
+            (st = wise_state_set_pos_ned(*state, v3(0, 0, -(H + d.float_height)))) != WISE_OK ||
             (st = wise_state_set_euler(*state, e)) != WISE_OK || (st = wise_state_set_vel_body(*state, v)) != WISE_OK ||
             (st = wise_state_set_rates_body(*state, sc->rates_body)) != WISE_OK ||
             (st = wise_state_set_controls(*state, sc->controls)) != WISE_OK)

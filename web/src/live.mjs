@@ -122,7 +122,7 @@ export class LiveFlight {
 
   describe() {
     return { name: this.name, title: this.title, dt: this.dt, holds: this.holds(), limits: this.limits,
-      craft: { name: this.craftInfo.name, title: this.craftInfo.title },
+      craft: { name: this.craftInfo.name, title: this.craftInfo.title, cruise: this.craft.definition().cruise },
       set: this.set, schedule: { on: this.scheduleOn, lines: this.scheduleLines, scheduled: this.info.scheduled },
       sea: { calm: this.sea.calm, name: this.sea.name, crest: this.sea.crest }, pilot: this.pilotInfo() };
   }

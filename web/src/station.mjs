@@ -527,6 +527,22 @@ function showCraft(c) {
   }
 }
 
+// A craft new to the page offers its own cruise ([craft] cruise_speed and cruise_height) to trim
+// at and to hold: the Petrel's 35 m/s and 0.6 m, the WiSE-8's 40 and 1.7. A start trimmed by the
+// link keeps the link's numbers, a hold that is on its target; a scenario that starts in the air
+// offers its own start after this (offerTrim).
+function offerCruise(c) {
+  const cruise = c.cruise;
+  if (!cruise || !(cruise.speed > 0) || ui.cruiseFor === c.name) return;
+  ui.cruiseFor = c.name;
+  if (!(ui.start && ui.start.trim)) {
+    $('trim-speed').value = Number(cruise.speed.toFixed(1));
+    $('trim-height').value = Number(cruise.height.toFixed(2));
+  }
+  if (!$('hold-airspeed').checked) $('target-airspeed').value = Number(cruise.speed.toFixed(1));
+  if (!$('hold-height').checked) $('target-height').value = Number(cruise.height.toFixed(2));
+}
+
 // ---- worker messages ---------------------------------------------------------------------
 function addEvent(text) {
   ui.events.push(text);
@@ -612,6 +628,7 @@ if (worker) {
         $('craft').value = m.craft.name;
       }
       ui.craftValue = $('craft').value;
+      offerCruise(m.craft);
       ui.liveSea = m.sea;
       ui.resetting = false;
     } else if (m.type === 'holds') {

@@ -236,9 +236,17 @@ export class Wise {
     return this.craft('wise8', { thrust, hydro, air: seaLevel ? 'sea-level' : 'isa' });
   }
 
-  // Trims a craft (kind 'level', 'turn' or 'rest'); state, if given, receives the trimmed state.
-  trim(craft, { kind = 'level', speed = 40, height = 1.7, turnRate = 0, bank = 0, mass = 0 } = {}, state = null) {
+  // Trims a craft (kind 'level', 'turn' or 'rest') at speed (m/s) and H (m), by default the
+  // craft's cruise (its [craft] cruise_speed and cruise_height); state, if given, receives the
+  // trimmed state.
+  trim(craft, { kind = 'level', speed, height, turnRate = 0, bank = 0, mass = 0 } = {}, state = null) {
     const k = choice(TRIM, kind, 'kind');
+    // the library reads NaN as "the craft's cruise": a NaN given is a mistake, said so
+    for (const [name, v] of [['speed', speed], ['height', height]]) {
+      if (v !== undefined && Number.isNaN(Number(v))) throw new RangeError(`trim: ${name} is not a number`);
+    }
+    if (speed === undefined) speed = NaN;
+    if (height === undefined) height = NaN;
     return withDefault(this, 'wise_trim_request', 'wise_trim_request_default', (q) => {
       q.set('kind', k);
       q.set('airspeed', speed);
@@ -250,7 +258,8 @@ export class Wise {
         this.check(this.M._wise_trim(craft.ptr, q.ptr, r.ptr, state ? state.ptr : 0), 'trim');
         const f = r.flat();
         return {
-          alpha: f.alpha, beta: f.beta, theta: f.theta, phi: f.phi, turnRate: f.turn_rate, height: f.height,
+          airspeed: f.airspeed, alpha: f.alpha, beta: f.beta, theta: f.theta, phi: f.phi, turnRate: f.turn_rate,
+          height: f.height,
           controls: { elevator: f['controls.elevator'], aileron: f['controls.aileron'], rudder: f['controls.rudder'],
             power: f['controls.power'] },
           thrust: f.thrust, residual: f.residual, iterations: f.iterations,
@@ -406,7 +415,7 @@ export class Craft {
       const f = d.flat();
       return {
         mass: f.mass, wingArea: f.wing_area, chord: f.chord, span: f.span, floatHeight: f.float_height, g: f.g,
-        hullBeam: f.hull_beam,
+        hullBeam: f.hull_beam, cruise: { speed: f.cruise_speed, height: f.cruise_height },
         limits: { elevator: [f['limits.elevator_min'], f['limits.elevator_max']],
           aileron: [f['limits.aileron_min'], f['limits.aileron_max']], rudder: [f['limits.rudder_min'], f['limits.rudder_max']] },
       };

@@ -175,6 +175,26 @@ function csvRow(file, t) {
   throw new Error(`no row at ${t} s in ${file}`);
 }
 
+test('the trim fields and hold targets offer the craft\'s own cruise, and follow the craft chosen', { skip }, async () => {
+  // a flight from rest offers no start of its own: what the fields show is the craft's cruise
+  const { page, errors } = await st.open('?scenario=petrel-takeoff&pause=0.5');
+  await page.waitForFunction(() => window.station.craft && window.station.craft.name === 'petrel', null, { timeout: 60000 });
+  await page.waitForFunction(() => document.getElementById('trim-speed').value !== '');
+  const fields = async () => Promise.all(['#trim-speed', '#trim-height', '#target-airspeed', '#target-height'].map((id) => page.inputValue(id)));
+  assert.deepEqual(await fields(), ['35', '0.6', '35', '0.6'], 'the Petrel\'s 35 m/s at H 0.6 m');
+  await page.selectOption('#craft', 'wise8');
+  await page.waitForFunction(() => window.station.craft && window.station.craft.name === 'wise8', null, { timeout: 60000 });
+  await page.waitForFunction(() => document.getElementById('trim-speed').value === '40', null, { timeout: 30000 });
+  const [v, h, holdV, holdH] = await fields();
+  assert.deepEqual([v, h], ['40', '1.7'], 'the WiSE-8\'s 40 m/s at H 1.7 m');
+  // a hold that is on keeps its target (the Petrel's take-off holds its climb-out); one off offers the cruise
+  const on = await page.evaluate(() => [document.getElementById('hold-airspeed').checked, document.getElementById('hold-height').checked]);
+  if (!on[0]) assert.equal(holdV, '40');
+  if (!on[1]) assert.equal(holdH, '1.7');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('replay of the take-off at t = 31 s: the instruments read the CSV', { skip }, async () => {
   const { page, errors } = await st.open('?replay=takeoff&observer=left-front');
   await page.waitForFunction(() => window.station.history, null, { timeout: 20000 });

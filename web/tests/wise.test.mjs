@@ -193,6 +193,12 @@ test('any craft by name or folder, with the library\'s option words; bad ones re
   const r = wise.trim(petrel, { speed: 35, height: 0.6 });
   close(r.alpha / DEG, 4.37, 0.01, 'Petrel alpha');
   close(r.controls.elevator / DEG, -4.33, 0.01, 'Petrel elevator');
+  // its cruise is the default: the same trim, to the last bit, when no speed or height is given
+  assert.deepEqual(petrel.definition().cruise, { speed: 35, height: 0.6 });
+  assert.deepEqual(wise.trim(petrel), r);
+  assert.equal(r.airspeed, 35);
+  assert.equal(wise.trim(petrel, { speed: 30 }).airspeed, 30);
+  assert.throws(() => wise.trim(petrel, { speed: NaN }), /speed is not a number/);
   petrel.destroy();
   // wise8() is craft('wise8') with the same words: the same trim to the last bit.
   const a = wise.wise8({ seaLevel: true });

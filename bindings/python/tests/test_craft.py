@@ -100,6 +100,26 @@ class TestLoad(unittest.TestCase):
             again, _ = trim_bits(wise.Design.parse(files, source=path).build(), speed=40.0, height=1.7)
             self.assertEqual(again, light)
 
+    def test_a_trim_takes_the_crafts_cruise(self):
+        petrel = wise.Craft.load("petrel")
+        self.assertEqual((petrel.definition.cruise_speed, petrel.definition.cruise_height), (35.0, 0.6))
+        t = wise.trim(petrel)
+        self.assertEqual((t["airspeed"], round(t["height"], 12)), (35.0, 0.6))
+        self.assertEqual(t, wise.trim(petrel, speed=35.0, height=0.6))
+        self.assertEqual(wise.trim(petrel, speed=30.0)["airspeed"], 30.0)
+        s = wise.height_stability_trim(petrel)
+        self.assertAlmostEqual(s["alpha"], t["alpha"], 12)
+        with tempfile.TemporaryDirectory() as d:
+            path = new_folder(d, "nocruise", [("craft.ini", "cruise_speed = 40 m/s", ""),
+                                              ("craft.ini", "cruise_height = 1.7 m", "")])
+            bare = wise.Craft.load(path)
+            self.assertEqual(bare.definition.cruise_speed, 0.0)
+            with self.assertRaisesRegex(ValueError, "gives no cruise"):
+                wise.trim(bare)
+            self.assertLess(wise.trim(bare, speed=40.0, height=1.7)["residual"], 1e-6)
+            with self.assertRaisesRegex(ValueError, "gives no cruise"):
+                wise.Lattice.from_craft(path)
+
     def test_design_accessors(self):
         d = wise.Design.builtin("wise8")
         self.assertEqual(wise.crafts()[0], "wise8")
@@ -169,7 +189,7 @@ class TestBadFolders(unittest.TestCase):
             files["craft.ini"] = files["craft.ini"].replace(b"mass = 3200 kg", b"mass = 0 kg")
             with self.assertRaises(wise.WiseError) as e:
                 wise.Design.parse(files, source="in-memory")
-            self.assertRegex(str(e.exception), r"in-memory.*craft\.ini:16: ")
+            self.assertRegex(str(e.exception), r"in-memory.*craft\.ini:18: ")
 
 
 class TestVocabulary(unittest.TestCase):

@@ -175,7 +175,8 @@ class CraftDef(ctypes.Structure):
     _fields_ = [("size", c_size_t), ("mass", c_double), ("inertia", Inertia), ("inertia_rate", Inertia),
                 ("wing_area", c_double), ("chord", c_double), ("span", c_double), ("float_height", c_double),
                 ("quat_gain", c_double), ("g", c_double), ("limits", ControlLimits), ("hull_beam", c_double),
-                ("wing_x", c_double), ("hull_x", c_double), ("hull_length", c_double)]
+                ("wing_x", c_double), ("hull_x", c_double), ("hull_length", c_double),
+                ("cruise_speed", c_double), ("cruise_height", c_double)]
 
 
 SLOT_COUNT = 4
@@ -195,7 +196,7 @@ class TrimResult(ctypes.Structure):
     _fields_ = [("size", c_size_t), ("alpha", c_double), ("beta", c_double), ("theta", c_double),
                 ("phi", c_double), ("turn_rate", c_double), ("height", c_double), ("controls", Controls),
                 ("thrust", c_double), ("residual", c_double), ("iterations", c_int),
-                ("limit", c_int), ("limit_side", c_int)]
+                ("limit", c_int), ("limit_side", c_int), ("airspeed", c_double)]
 
 
 class Mode(ctypes.Structure):

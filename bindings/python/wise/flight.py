@@ -24,9 +24,10 @@ def choice(what, value, choices):
 _TRIM_KINDS = {"level": 0, "turn": 1, "rest": 2}
 
 
-def trim(craft, kind=None, speed=40.0, height=1.7, turn_rate=0.0, bank=0.0, mass=0.0, state=None,
+def trim(craft, kind=None, speed=None, height=None, turn_rate=0.0, bank=0.0, mass=0.0, state=None,
          alpha_range=None):
-    """Trims the craft: level flight at speed and height (SI, rad), a coordinated turn when
+    """Trims the craft: level flight at speed and height (SI, rad; None: the craft's cruise,
+    its [craft] cruise_speed and cruise_height), a coordinated turn when
     turn_rate or bank is given (or kind='turn'), or rest on the water (kind='rest', which takes
     neither a speed, a height, nor a turn). alpha_range: (min, max) rad searched for alpha.
     Returns a dict of the results; fills state (a wise.State) when given. Raises WiseError when
@@ -37,7 +38,7 @@ def trim(craft, kind=None, speed=40.0, height=1.7, turn_rate=0.0, bank=0.0, mass
         kind = "turn" if turning else "level"
     q = L.lib.wise_trim_request_default()
     q.kind = choice("kind", kind, _TRIM_KINDS)
-    if kind == "rest" and (turning or speed != 40.0 or height != 1.7):
+    if kind == "rest" and (turning or speed is not None or height is not None):
         raise ValueError("a trim at rest takes no speed, height, turn_rate or bank")
     if kind == "level" and turning:
         raise ValueError("kind='level' with a turn_rate or bank: leave kind out (or 'turn') to trim a turn")
@@ -47,6 +48,17 @@ def trim(craft, kind=None, speed=40.0, height=1.7, turn_rate=0.0, bank=0.0, mass
         raise ValueError("give a turn_rate or a bank, not both")
     if alpha_range is not None:
         q.alpha_min, q.alpha_max = alpha_range
+    for name, v in (("speed", speed), ("height", height)):
+        if v is not None and isinstance(v, float) and math.isnan(v):  # the library reads NaN as "the cruise"
+            raise WiseError(L.WISE_E_NONFINITE, "trim", "%s = nan is not a finite number" % name, name, None)
+    if kind != "rest" and (speed is None or height is None):
+        d = craft.definition
+        if not d.cruise_speed > 0.0:
+            raise ValueError("the craft gives no cruise ([craft] cruise_speed and cruise_height): give speed and height")
+        speed = d.cruise_speed if speed is None else speed
+        height = d.cruise_height if height is None else height
+    if kind == "rest":
+        speed = height = 0.0
     q.airspeed, q.height, q.turn_rate, q.bank, q.mass = speed, height, turn_rate, bank, mass
     r = L.lib.wise_trim_result_default()
     st = L.lib.wise_trim(craft._h, ctypes.byref(q), ctypes.byref(r), state._h if state else None)
@@ -54,7 +66,7 @@ def trim(craft, kind=None, speed=40.0, height=1.7, turn_rate=0.0, bank=0.0, mass
         refused = _trim_refused(st, kind, speed, height, turn_rate, bank, mass, q)
         if refused is not None:
             raise refused
-    out = {"alpha": r.alpha, "beta": r.beta, "theta": r.theta, "phi": r.phi, "turn_rate": r.turn_rate,
+    out = {"airspeed": r.airspeed, "alpha": r.alpha, "beta": r.beta, "theta": r.theta, "phi": r.phi, "turn_rate": r.turn_rate,
            "height": r.height, "elevator": r.controls.elevator, "aileron": r.controls.aileron,
            "rudder": r.controls.rudder, "power": r.controls.power, "thrust": r.thrust,
            "residual": r.residual, "iterations": r.iterations,

@@ -1,6 +1,7 @@
 """Ground-effect aerodynamics from geometry (a vortex lattice with the ground as a mirror plane)
 and Irodov's static height stability: thin wrappers over lattice.h and stability.h."""
 import ctypes
+import math
 
 from . import _lib as L
 from .core import WiseError, check
@@ -66,15 +67,24 @@ class Lattice:
         self._h = h
 
     @classmethod
-    def from_craft(cls, craft, airspeed=40.0):
+    def from_craft(cls, craft, airspeed=None):
         """The lattice of a craft's [surface NAME] sections: a shipped craft's name ('wise8') or a
-        craft folder."""
+        craft folder; airspeed (m/s) for the profile drag's Reynolds number and the rate
+        derivatives, by default the craft's [craft] cruise_speed (ValueError when it gives none)."""
         d = ctypes.c_void_p()
         h = ctypes.c_void_p()
         err = L.sized(L.ErrorInfo)
         st = L.lib.wise_design_open(craft.encode(), ctypes.byref(d), ctypes.byref(err))
         if st == 0:
-            st = L.lib.wise_design_lattice(d, airspeed, ctypes.byref(h), ctypes.byref(err))
+            if airspeed is None:
+                cd = L.sized(L.CraftDef)
+                st = L.lib.wise_design_craft_def(d, ctypes.byref(cd))
+                airspeed = cd.cruise_speed
+                if st == 0 and not airspeed > 0.0:
+                    L.lib.wise_design_destroy(d)
+                    raise ValueError("%s gives no cruise ([craft] cruise_speed): give airspeed" % craft)
+            if st == 0:
+                st = L.lib.wise_design_lattice(d, airspeed, ctypes.byref(h), ctypes.byref(err))
             L.lib.wise_design_destroy(d)
         if st != 0:
             _raise(st, err, "lattice")
@@ -186,11 +196,17 @@ def height_stability_map(craft, airspeed, alphas, heights):
     return [[_point(out[i * len(heights) + j]) for j in range(len(heights))] for i in range(len(alphas))]
 
 
-def height_stability_trim(craft, speed=40.0, height=1.7, mass=0.0):
-    """Trims level flight and reports its height stability and its longitudinal roots (u, w, q,
-    theta, z) with and without the height's coupling, and the named modes."""
+def height_stability_trim(craft, speed=None, height=None, mass=0.0):
+    """Trims level flight at speed (m/s) and H (m), by default the craft's cruise, and reports its
+    height stability and its longitudinal roots (u, w, q, theta, z) with and without the height's
+    coupling, and the named modes."""
+    for name, v in (("speed", speed), ("height", height)):
+        if v is not None and math.isnan(v):  # the library reads NaN as "the cruise"
+            raise ValueError("%s = nan is not a number (leave it out for the craft's cruise)" % name)
     q = L.lib.wise_trim_request_default()
-    q.airspeed, q.height, q.mass = speed, height, mass
+    q.airspeed = math.nan if speed is None else speed
+    q.height = math.nan if height is None else height
+    q.mass = mass
     t = L.lib.wise_stability_trim_default()
     check(L.lib.wise_height_stability_trim(craft._h, ctypes.byref(q), ctypes.byref(t)), "height stability trim")
     return {"alpha": t.alpha, "elevator": t.elevator, "power": t.power, "point": _point(t.point),
