@@ -112,9 +112,11 @@ fmu-check: $(FMU) $(BUILD)/tests/fmu_import $(CLI)
 	@if command -v unzip >/dev/null 2>&1; then unzip -tq $(FMU) >/dev/null && echo "fmu-check: unzip -t finds no error"; fi
 	@./$(BUILD)/tests/fmu_import $(FMU) $(CURDIR)/$(BUILD)/fmu-check $(CURDIR)/$(CLI) > $(BUILD)/fmu-check/import.log 2>&1; \
 	  s=$$?; if [ $$s -ne 0 ]; then cat $(BUILD)/fmu-check/import.log; else grep -v '^ok:' $(BUILD)/fmu-check/import.log; fi; exit $$s
-	@# a craft folder of one's own (a copy of the WiSE-8 at 3000 kg): its FMU carries the folder, which then moves away
+	@# a craft folder of one's own (a copy of the WiSE-8 at 3000 kg, cruising at 38 m/s): its FMU carries the folder,
+	@# which then moves away
 	@d=$(BUILD)/fmu-check/folder; mkdir -p $$d && ./$(CLI) craft new $$d/mycraft >/dev/null && \
-	  sed -i 's/^mass = 3200 kg/mass = 3000 kg/' $$d/mycraft/craft.ini && grep -q '^mass = 3000 kg' $$d/mycraft/craft.ini && \
+	  sed -i 's/^mass = 3200 kg/mass = 3000 kg/; s/^cruise_speed = 40 m\/s/cruise_speed = 38 m\/s/' $$d/mycraft/craft.ini && \
+	  grep -q '^mass = 3000 kg' $$d/mycraft/craft.ini && grep -q '^cruise_speed = 38 m/s' $$d/mycraft/craft.ini && \
 	  ./$(CLI) fmu --craft $$d/mycraft --out $$d/mycraft.fmu >/dev/null && mv $$d/mycraft $$d/mycraft-moved && \
 	  $(PYTHON) tests/check_fmu_xml.py $$d/mycraft.fmu && \
 	  if grep -q 'fmu-check/folder/mycraft' $$d/mycraft.fmu; then echo "fmu-check: the FMU names the folder it was made from"; exit 1; fi && \

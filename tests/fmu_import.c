@@ -138,6 +138,8 @@ static struct {
     char name[64];
     unsigned vr;
     char type; /* R I E */
+    int has_start;
+    double start;
 } var[MAX_VARS];
 static int nvar;
 static char guid[64], identifier[64];
@@ -171,6 +173,8 @@ static int read_description(const char *path)
             return 0;
         var[nvar].vr = (unsigned)strtoul(buf, NULL, 10);
         var[nvar].type = strncmp(t, "<Real", 5) == 0 ? 'R' : strncmp(t, "<Integer", 8) == 0 ? 'I' : 'E';
+        var[nvar].has_start = attribute(t, "start", buf, sizeof buf);
+        var[nvar].start = var[nvar].has_start ? strtod(buf, NULL) : 0.0;
         nvar++;
     }
     free(x);
@@ -303,6 +307,43 @@ static int start(fmi2Component c, const flight *fl, double *x0)
     if (fmi.EnterInitializationMode(c) != fmi2OK) return 0;
     if (fmi.GetReal(c, x0vr, 4, x0) != fmi2OK) return 0;
     return 1;
+}
+
+/* Every variable with a start value in modelDescription.xml reads it back from a new instance
+ * left at its defaults, in initialization mode (FMI 2.0, 2.2.7; no fmi2Get before it, 4.2.4):
+ * the binary's defaults and the XML are one. speed, if not NaN, is the trim's start the XML must
+ * give (the craft's cruise). */
+static void check_starts(double speed)
+{
+    fmi2Component c = instantiate("starts");
+    int i, n = 0, bad = -1;
+    double got = 0, xml_speed = NAN;
+    if (c && (fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 1.0) != fmi2OK ||
+              fmi.EnterInitializationMode(c) != fmi2OK)) {
+        check(0, "a new instance at its defaults enters initialization mode");
+        fmi.FreeInstance(c);
+        return;
+    }
+    for (i = 0; c && i < nvar; i++) {
+        fmi2ValueReference vr = var[i].vr;
+        if (!var[i].has_start) continue;
+        if (var[i].type == 'R') {
+            fmi2Real v;
+            if (fmi.GetReal(c, &vr, 1, &v) != fmi2OK) v = NAN;
+            got = v;
+        } else {
+            fmi2Integer v;
+            if (fmi.GetInteger(c, &vr, 1, &v) != fmi2OK) v = -99;
+            got = v;
+        }
+        if (strcmp(var[i].name, "speed") == 0) xml_speed = var[i].start;
+        if (got != var[i].start && bad < 0) bad = i;
+        n++;
+    }
+    check(c && bad < 0 && n > 10, "a new instance's %d parameters and inputs read their modelDescription.xml start values%s%s",
+          n, bad >= 0 ? ": not " : "", bad >= 0 ? var[bad].name : "");
+    if (!isnan(speed)) check(xml_speed == speed, "the trim's speed starts at the craft's cruise, %g m/s (%g)", speed, xml_speed);
+    if (c) fmi.FreeInstance(c);
 }
 
 /* The input that, added to x0, gives the control u exactly (the FMU adds them in double). */
@@ -877,6 +918,7 @@ static void folder_mode(const char *work, const char *wise, const char *unzipped
     fmi2Component c;
     int ok = wise_design_load(craft_dir, &d, &e) == WISE_OK && wise_design_craft_def(d, &def) == WISE_OK;
     check(ok && def.mass > 0, "the craft folder %s reads: %s, %.1f kg", craft_dir, wise_design_name(d), def.mass);
+    check_starts(def.cruise_speed);
     {
         flight probe;
         memset(&probe, 0, sizeof probe);
@@ -988,6 +1030,7 @@ int main(int argc, char **argv)
         return failures ? 1 : 0;
     }
 
+    check_starts(40.0); /* the WiSE-8's cruise */
     {
         flight probe;
         fmi2Component c = instantiate("probe");

@@ -35,6 +35,7 @@ typedef struct fmu_craft {
     char name[64], title[160];
     int folder;              /* files holds the folder's files */
     fmu_craft_files files;
+    double speed, height;    /* its cruise (0: none), the trim's start values */
 } fmu_craft;
 
 /* The modelIdentifier from the craft's name: letters, digits and underscores, not a digit first. */
@@ -63,6 +64,12 @@ static int craft_section(const cli_option *o, int n, fmu_craft *out)
     memset(out, 0, sizeof *out);
     if (!cli_craft(o, n, &craft)) return 0; /* the same refusals as every command's */
     wise_craft_get_info(craft, &info);
+    {
+        wise_craft_def d = wise_craft_def_default();
+        wise_craft_get_def(craft, &d);
+        out->speed = d.cruise_speed;
+        out->height = d.cruise_height;
+    }
     wise_craft_destroy(craft);
     snprintf(out->name, sizeof out->name, "%s", info.name);
     snprintf(out->title, sizeof out->title, "%s", info.title);
@@ -138,7 +145,8 @@ int cmd_fmu(int argc, char **argv)
     }
     identifier_of(craft.name, identifier, sizeof identifier);
     if (!(xml = fmu_model_description(craft.name, identifier, craft.title,
-                                      fmu_craft_fingerprint(craft.scn, craft.folder ? &craft.files : NULL)))) {
+                                      fmu_craft_fingerprint(craft.scn, craft.folder ? &craft.files : NULL), craft.speed,
+                                      craft.height))) {
         cli_error("out of memory\n");
         fmu_craft_files_free(&craft.files);
         return 1;

@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <wise/base.h>
 #include <wise/craft.h>
+#include <wise/design.h>
 #include <wise/env.h>
 #include <wise/run.h>
 #include <wise/scenario.h>
@@ -53,6 +54,7 @@ typedef struct fmu {
     char guid[48];           /* this FMU's: the variables, the library and the craft in resources/ */
     char source[4200];       /* resources/craft.scn: a craft folder's path (file = craft) starts there */
     char *craft_text;        /* the [craft] section from resources/ */
+    double cruise[2];        /* the craft's cruise speed (0: none) and height: the trim's defaults */
     char *built_text;        /* the scenario text the craft and state were built from */
     wise_craft *craft;
     wise_state *state;
@@ -123,8 +125,9 @@ static void defaults(fmu *f)
     const fmu_var *v = fmu_variables(&n);
     memset(&f->k, 0, sizeof f->k);
     for (i = 0; i < n; i++) {
-        if (v[i].type == 'R') f->k.real[v[i].vr] = v[i].start;
-        else f->k.integer[v[i].vr] = (int)v[i].start;
+        double start = fmu_start_value(&v[i], f->cruise[0], f->cruise[1]);
+        if (v[i].type == 'R') f->k.real[v[i].vr] = start;
+        else f->k.integer[v[i].vr] = (int)start;
     }
     f->k.mode = M_INSTANTIATED;
     f->dirty = 1;
@@ -422,6 +425,21 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         free(f->craft_text);
         free(f);
         return NULL;
+    }
+    {
+        /* the craft's cruise, the trim's defaults as modelDescription.xml gives them: from the
+         * folder in resources/, or the shipped craft craft.scn names */
+        wise_design *d = NULL;
+        wise_craft_def def = wise_craft_def_default();
+        char name[64] = "";
+        const char *line = strstr(f->craft_text, "\ncraft = ");
+        if (has_folder) wise_design_open(folder, &d, NULL);
+        else if (line && sscanf(line, "\ncraft = %63s", name) == 1) wise_design_builtin(name, &d);
+        if (d && wise_design_craft_def(d, &def) == WISE_OK) {
+            f->cruise[0] = def.cruise_speed;
+            f->cruise[1] = def.cruise_height;
+        }
+        wise_design_destroy(d);
     }
     defaults(f);
     say(f, fmi2OK, "instantiated from %s", dir);

@@ -90,8 +90,9 @@ static void types(buf *b)
     put(b, "  </TypeDefinitions>\n");
 }
 
-static void variable(buf *b, const fmu_var *v)
+static void variable(buf *b, const fmu_var *v, double speed, double height)
 {
+    double start = fmu_start_value(v, speed, height);
     static const char *const causality[] = {"parameter", "calculatedParameter", "input", "output"};
     static const char *const variability[] = {"fixed", "fixed", "continuous", "continuous"};
     static const char *const initial[] = {"exact", "calculated", NULL, "calculated"};
@@ -108,18 +109,18 @@ static void variable(buf *b, const fmu_var *v)
         if (v->unit) put(b, " unit=\"%s\"", v->unit);
         if (v->unit && (strcmp(v->unit, "rad") == 0 || strcmp(v->unit, "rad/s") == 0))
             put(b, " displayUnit=\"%s\"", strcmp(v->unit, "rad") == 0 ? "deg" : "deg/s");
-        if (has_start) put(b, " start=\"%.17g\"", v->start);
+        if (has_start) put(b, " start=\"%.17g\"", start);
         put(b, "/>\n");
     } else if (v->type == 'E') {
-        put(b, "<Enumeration declaredType=\"%s\" start=\"%d\"/>\n", v->declared, (int)v->start);
+        put(b, "<Enumeration declaredType=\"%s\" start=\"%d\"/>\n", v->declared, (int)start);
     } else {
-        put(b, "<Integer start=\"%d\"/>\n", (int)v->start);
+        put(b, "<Integer start=\"%d\"/>\n", (int)start);
     }
     put(b, "    </ScalarVariable>\n");
 }
 
 char *fmu_model_description(const char *model_name, const char *identifier, const char *description,
-                            uint64_t craft)
+                            uint64_t craft, double speed, double height)
 {
     buf b = {NULL, 0, 0, 0};
     char guid[48];
@@ -151,7 +152,7 @@ char *fmu_model_description(const char *model_name, const char *identifier, cons
     put(&b, "  <ModelVariables>\n");
     for (i = 0; i < n; i++) {
         put(&b, "    <!-- index %zu -->\n", i + 1);
-        variable(&b, &v[i]);
+        variable(&b, &v[i], speed, height);
     }
     put(&b, "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
     /* no output depends directly on an input: the forces are those of the step just flown */

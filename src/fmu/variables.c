@@ -20,9 +20,9 @@
 static const fmu_var vars[] = {
     PAR("start", 'E', I_START, FMU_START_TRIM, NULL, "wise.Start",
         "Initial condition: rest on the water, or level flight trimmed at speed and height"),
-    PAR("speed", 'R', R_SPEED, 40.0, "m/s", NULL, "Trim airspeed (start = trim), m/s, 0 to 150"),
-    PAR("height", 'R', R_HEIGHT, 1.7, "m", NULL,
-        "Trim height H (start = trim): the CG above the water less its height afloat at rest, m"),
+    PAR("speed", 'R', R_SPEED, 0.0, "m/s", NULL, "Trim airspeed (start = trim), m/s, 0 to 150; the craft's cruise"),
+    PAR("height", 'R', R_HEIGHT, 0.0, "m", NULL,
+        "Trim height H (start = trim): the CG above the water less its height afloat at rest, m; the craft's cruise"),
     PAR("integrator", 'E', I_INTEGRATOR, FMU_RK4, NULL, "wise.Integrator", "Integrator inside each communication step"),
     PAR("dt", 'R', R_DT, 0.0125, "s", NULL,
         "RK4 step (RK45: its first step), s, 1e-5 to 0.1; each communication step ends on its own point"),
@@ -71,6 +71,14 @@ static const fmu_var vars[] = {
     SLOT("prop", "Propulsion", R_SLOT + 12),
     SLOT("gravity", "Gravity", R_SLOT + 18),
 };
+
+double fmu_start_value(const fmu_var *v, double speed, double height)
+{
+    if (v->type == 'R' && v->vr == R_SPEED) return speed;
+    if (v->type == 'R' && v->vr == R_HEIGHT) return height;
+    if (v->type == 'E' && v->vr == I_START) return speed > 0 ? FMU_START_TRIM : FMU_START_REST;
+    return v->start;
+}
 
 const fmu_var *fmu_variables(size_t *count)
 {

@@ -45,6 +45,10 @@ typedef struct fmu_var {
 /* The variables in the order of ModelVariables (index i + 1 in the XML). */
 const fmu_var *fmu_variables(size_t *count);
 
+/* A variable's start value for a craft whose cruise is speed (m/s; 0: it gives none) at H m: the
+ * trim's speed and height are the cruise's, and a craft with none starts at rest. */
+double fmu_start_value(const fmu_var *v, double speed, double height);
+
 /* One enumeration type: its name and items (values 1, 2, ...). */
 typedef struct fmu_enum {
     const char *name;
