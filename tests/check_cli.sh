@@ -64,6 +64,8 @@ expect 0 "V = 35 m/s, H = 0.6 m" "$wise" stability --craft petrel
 expect 2 "the craft gives no cruise ([craft] cruise_speed and cruise_height): give --speed and --height" "$wise" trim --craft "$dir/nocruise"
 expect 0 "alpha: 4.369 deg" "$wise" trim --craft "$dir/nocruise" --speed 35 --height 0.6
 expect 2 "give --speed and --height" "$wise" stability --craft "$dir/nocruise"
+expect 0 "no cruise given: trims and starts need a speed and a height" "$wise" craft check "$dir/nocruise"
+expect 0 "cruise 35.0 m/s at H 0.60 m" "$wise" craft check petrel
 expect 1 "gives no cruise ([craft] cruise_speed): say the airspeed with --speed V" "$wise" aero "$dir/nocruise" --out "$dir/nocruise-tables"
 printf '[craft]\nfile = nocruise\n[initial]\nkind = trim\n[run]\nend = 1\n' > "$dir/nocruise.scn"
 expect 2 "the craft gives no cruise" "$wise" run "$dir/nocruise.scn" --out "$dir/nocruise.csv"

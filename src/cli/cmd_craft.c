@@ -67,6 +67,8 @@ static int check(const char *what)
     printf("  mass %.1f kg, inertia Ixx %.0f Iyy %.0f Izz %.0f kg m^2\n", def.mass, def.inertia.ixx, def.inertia.iyy,
            def.inertia.izz);
     printf("  wing area %.2f m^2, chord %.3f m, span %.2f m\n", def.wing_area, def.chord, def.span);
+    if (def.cruise_speed > 0) printf("  cruise %.1f m/s at H %.2f m\n", def.cruise_speed, def.cruise_height);
+    else printf("  no cruise given: trims and starts need a speed and a height\n");
     printf("  controls: elevator %.0f to %.0f deg, aileron %.0f to %.0f deg, rudder %.0f to %.0f deg\n",
            def.limits.elevator_min * DEG_PER_RAD, def.limits.elevator_max * DEG_PER_RAD,
            def.limits.aileron_min * DEG_PER_RAD, def.limits.aileron_max * DEG_PER_RAD,
