@@ -1295,7 +1295,7 @@ R(wise_height_stability_trim)
     S(wise_height_stability_trim(NULL, &q, &t), WISE_E_NULL); S(wise_height_stability_trim(f->craft, NULL, &t), WISE_E_NULL);
     S(wise_height_stability_trim(f->craft, &q, NULL), WISE_E_NULL);
     t.size = sizeof t + 8; S(wise_height_stability_trim(f->craft, &q, &t), WISE_E_SIZE); t.size = 1; S(wise_height_stability_trim(f->craft, &q, &t), WISE_E_SIZE); t.size = sizeof t;
-    q.airspeed = NAN; S(wise_height_stability_trim(f->craft, &q, &t), WISE_E_NONFINITE); q.airspeed = 40;
+    q.airspeed = INFINITY; S(wise_height_stability_trim(f->craft, &q, &t), WISE_E_NONFINITE); q.airspeed = 40;
     q.kind = WISE_TRIM_TURN; S(wise_height_stability_trim(f->craft, &q, &t), WISE_E_ARGUMENT);
 }
 
