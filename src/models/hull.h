@@ -21,11 +21,21 @@ typedef struct wisei_planing_surface {
 /* Fills a planing surface's fixed derived values from its keel and deadrise. */
 void wisei_planing_surface_finish(wisei_planing_surface *p);
 
+/* What the clip needs of a triangle that does not depend on the water plane, fixed when the
+ * hull is made: its corners, surface, corners' body x and area (rotation keeps it). */
+typedef struct wisei_hull_tri {
+    int v[3];
+    int surf;
+    double bx[3]; /* m */
+    double area;  /* m^2 */
+} wisei_hull_tri;
+
 struct wise_hull {
     size_t nvert, ntri;
     double *v;             /* 3 * nvert, body axes */
     int *tri;              /* 3 * ntri */
     unsigned char *surf;   /* ntri */
+    wisei_hull_tri *tris;  /* ntri: the clip's per-triangle data */
     double volume;
     wise_vec3 centroid;
     wise_vec3 box_centre, box_half; /* body-axis bounding box: a quick dry test */

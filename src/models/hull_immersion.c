@@ -19,64 +19,126 @@ typedef struct sums {
     double xmin[WISE_SURFACE_COUNT], xmax[WISE_SURFACE_COUNT];
 } sums;
 
-/* One immersed triangle (p, q, r) relative to the point on the water plane below the CG.
- * bx holds the corners' body-axis x coordinates, for the wetted length. */
-static void add_triangle(sums *s, wise_vec3 p, wise_vec3 q, wise_vec3 r, int surf, const double *bx)
+/* The point at fraction f from a to b, on the water (z = 0). */
+static inline wise_vec3 cut_point(wise_vec3 a, wise_vec3 b, double f)
 {
-    double d = v3_dot(p, v3_cross(q, r)) / 6.0;
-    wise_vec3 n = v3_scale(v3_cross(v3_sub(q, p), v3_sub(r, p)), 0.5); /* vector area */
-    double area = v3_norm(n), nz3 = n.z / 3.0;
-    wise_vec3 mpq = v3_scale(v3_add(p, q), 0.5), mqr = v3_scale(v3_add(q, r), 0.5),
-              mrp = v3_scale(v3_add(r, p), 0.5), sum = v3_add(v3_add(p, q), r);
+    return v3(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), 0.0);
+}
+
+/* One wet triangle (p, q, r), a whole mesh triangle or a part of one: a fraction w of the mesh
+ * triangle whose cross product (twice its outward vector area) is N, its area `area`. The sums
+ * take each term without its constant factor, which clip_hull applies once at the end. The
+ * cone from the origin to the triangle (divergence theorem) holds centroid . n / 3 (the triple
+ * product p . (q x r) / 6), its centroid three quarters of the way to the triangle's. */
+static inline void add_wet(sums *s, wise_vec3 p, wise_vec3 q, wise_vec3 r, wise_vec3 N, double w, double area,
+                           int surf, double b0, double b1, double b2)
+{
+    double sx = p.x + q.x + r.x, sy = p.y + q.y + r.y, sz = p.z + q.z + r.z;
+    double d = w * (sx * N.x + sy * N.y + sz * N.z), wz = w * N.z;
+    double mx0 = p.x + q.x, mx1 = q.x + r.x, mx2 = r.x + p.x; /* twice the edge midpoints */
+    double my0 = p.y + q.y, my1 = q.y + r.y, my2 = r.y + p.y;
     s->vol += d;
-    s->m1 = v3_add(s->m1, v3_scale(sum, d / 4.0));
+    s->m1.x += sx * d;
+    s->m1.y += sy * d;
+    s->m1.z += sz * d;
     /* The lid (outward normal up) carries minus the wetted surface's net vector area; for any
      * f independent of z, the integral of f over the lid is the sum of f n_z dA over the wetted
      * triangles (edge-midpoint rule: exact for quadratics). */
-    s->a += n.z;
-    s->ax += nz3 * sum.x;
-    s->ay += nz3 * sum.y;
-    s->axx += nz3 * (mpq.x * mpq.x + mqr.x * mqr.x + mrp.x * mrp.x);
-    s->ayy += nz3 * (mpq.y * mpq.y + mqr.y * mqr.y + mrp.y * mrp.y);
-    s->axy += nz3 * (mpq.x * mpq.y + mqr.x * mqr.y + mrp.x * mrp.y);
+    s->a += wz;
+    s->ax += wz * sx;
+    s->ay += wz * sy;
+    s->axx += wz * (mx0 * mx0 + mx1 * mx1 + mx2 * mx2);
+    s->ayy += wz * (my0 * my0 + my1 * my1 + my2 * my2);
+    s->axy += wz * (mx0 * my0 + mx1 * my1 + mx2 * my2);
     if (surf != WISE_SURFACE_NONE) {
-        /* the centroid's moment in the horizon frame, turned into body axes once at the end */
-        int k;
+        /* the centroid's moment in the horizon frame, turned into body axes once at the end;
+         * the corners' x are finite (no NaN to keep from fmin) */
+        double lo = b0 < b1 ? b0 : b1, hi = b0 > b1 ? b0 : b1;
+        lo = b2 < lo ? b2 : lo;
+        hi = b2 > hi ? b2 : hi;
         s->wet[surf] += area;
-        s->wetm[surf] = v3_add(s->wetm[surf], v3_scale(sum, area / 3.0));
-        for (k = 0; k < 3; k++) {
-            if (bx[k] < s->xmin[surf]) s->xmin[surf] = bx[k];
-            if (bx[k] > s->xmax[surf]) s->xmax[surf] = bx[k];
-        }
+        s->wetm[surf].x += sx * area;
+        s->wetm[surf].y += sy * area;
+        s->wetm[surf].z += sz * area;
+        if (lo < s->xmin[surf]) s->xmin[surf] = lo;
+        if (hi > s->xmax[surf]) s->xmax[surf] = hi;
     }
 }
 
-/* The part of a triangle below the water (z >= 0), as a fan of one or two triangles; bx the
- * corners' body x, interpolated along a cut edge as the point is. */
-static void clip_triangle(sums *s, const wise_vec3 *t, const double *bx, int surf)
+/* Every triangle of the hull: its corners from the vertices transformed once (hv, when the hull
+ * has up to VERT_CACHE of them) or each transformed here; the dry ones rejected on their depths,
+ * the others cut in closed form. What is below the water is the whole triangle, the corner
+ * triangle at a lone wet corner (its area the product of the two edge fractions), or the whole
+ * less the corner triangle at a lone dry corner, as two triangles of the fan from a wet corner.
+ * A part lies in the mesh triangle's plane, so its vector area is its fraction of the whole's:
+ * one cross product a triangle, no square root (the area is the hull's, fixed). */
+static void clip_hull(sums *s, const wise_hull *h, const wise_vec3 *hv, const wise_mat3 *C, double pz)
 {
-    wise_vec3 poly[4];
-    double px[4];
-    int n = 0, k;
-    for (k = 0; k < 3; k++) {
-        wise_vec3 a = t[k], b = t[(k + 1) % 3];
-        int ina = a.z >= 0.0, inb = b.z >= 0.0;
-        if (ina) {
-            px[n] = bx[k];
-            poly[n++] = a;
+    size_t i;
+    int cached = h->nvert <= VERT_CACHE, k;
+    for (i = 0; i < h->ntri; i++) {
+        const wisei_hull_tri *t = &h->tris[i];
+        wise_vec3 p0, p1, p2, a, b, c, x, y, z = {0, 0, 0}, n;
+        double ba, bb, bc, bx, by, bz = 0.0, w0, w1 = 0.0, f, g;
+        int mask, parts = 1;
+        if (cached) {
+            p0 = hv[t->v[0]], p1 = hv[t->v[1]], p2 = hv[t->v[2]];
+        } else {
+            const double *v0 = h->v + 3 * t->v[0], *v1 = h->v + 3 * t->v[1], *v2 = h->v + 3 * t->v[2];
+            p0 = m3_tmul(C, v3(v0[0], v0[1], v0[2]));
+            p1 = m3_tmul(C, v3(v1[0], v1[1], v1[2]));
+            p2 = m3_tmul(C, v3(v2[0], v2[1], v2[2]));
+            p0.z += pz, p1.z += pz, p2.z += pz;
         }
-        if (ina != inb) {
-            double f = a.z / (a.z - b.z);
-            wise_vec3 x = v3_add(a, v3_scale(v3_sub(b, a), f));
-            x.z = 0.0;
-            px[n] = bx[k] + f * (bx[(k + 1) % 3] - bx[k]);
-            poly[n++] = x;
+        mask = (p0.z > 0.0) | (p1.z > 0.0) << 1 | (p2.z > 0.0) << 2;
+        if (mask == 0) continue;
+        /* turned (keeping the winding) so that a is the lone wet corner, or c the lone dry one */
+        if (mask == 1 || mask == 3 || mask == 7) {
+            a = p0, b = p1, c = p2, ba = t->bx[0], bb = t->bx[1], bc = t->bx[2];
+        } else if (mask == 2 || mask == 6) {
+            a = p1, b = p2, c = p0, ba = t->bx[1], bb = t->bx[2], bc = t->bx[0];
+        } else {
+            a = p2, b = p0, c = p1, ba = t->bx[2], bb = t->bx[0], bc = t->bx[1];
+        }
+        n = v3_cross(v3_sub(b, a), v3_sub(c, a)); /* twice the vector area */
+        /* the fan (a, x, y) and, for two parts, (a, y, z) */
+        if (mask == 7) {
+            x = b, y = c, bx = bb, by = bc, w0 = 1.0;
+        } else if (mask == 1 || mask == 2 || mask == 4) {
+            /* a wet alone: (a, a + f (b - a), a + g (c - a)), fraction f g */
+            f = a.z / (a.z - b.z);
+            g = a.z / (a.z - c.z);
+            x = cut_point(a, b, f), y = cut_point(a, c, g);
+            bx = ba + f * (bb - ba), by = ba + g * (bc - ba);
+            w0 = f * g;
+        } else {
+            /* c dry alone: (a, b, q) with q = b + f (c - b), fraction f, and (a, q, r) with
+             * r = a + g (c - a), fraction g (1 - f) */
+            f = b.z / (b.z - c.z);
+            g = a.z / (a.z - c.z);
+            x = b, y = cut_point(b, c, f), z = cut_point(a, c, g);
+            bx = bb, by = bb + f * (bc - bb), bz = ba + g * (bc - ba);
+            w0 = f;
+            w1 = g * (c.z / (c.z - b.z)); /* 1 - f without the cancellation */
+            parts = 2;
+        }
+        for (k = 0; k < parts; k++) {
+            double w = k ? w1 : w0;
+            add_wet(s, a, k ? y : x, k ? z : y, n, w, w * t->area, t->surf, ba, k ? by : bx, k ? bz : by);
         }
     }
-    for (k = 1; k + 1 < n; k++) {
-        const double fx[3] = {px[0], px[k], px[k + 1]};
-        add_triangle(s, poly[0], poly[k], poly[k + 1], surf, fx);
-    }
+    /* the constant factors: the cone's volume N . S / 18 (S the sum of the corners) and its
+     * moment S (N . S) / 72; the lid's n_z = N_z / 2, its first moments N_z S / 6 and its second
+     * N_z (sum of twice the midpoints squared) / 24; the wetted centroid's moment S area / 3 */
+    s->vol /= 18.0;
+    s->m1 = v3_scale(s->m1, 1.0 / 72.0);
+    s->a *= 0.5;
+    s->ax /= 6.0;
+    s->ay /= 6.0;
+    s->axx /= 24.0;
+    s->ayy /= 24.0;
+    s->axy /= 24.0;
+    for (k = 0; k < WISE_SURFACE_COUNT; k++) s->wetm[k] = v3_scale(s->wetm[k], 1.0 / 3.0);
 }
 
 int wisei_hull_dry(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C)
@@ -111,33 +173,14 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
         s.xmax[k] = -INFINITY;
     }
     /* each vertex into the horizon frame once (a hull of up to VERT_CACHE vertices; a larger
-     * one per triangle corner, as before) */
+     * one per triangle corner) */
     if (h->nvert <= VERT_CACHE)
         for (i = 0; i < h->nvert; i++) {
             const double *v = h->v + 3 * i;
             hv[i] = m3_tmul(C, v3(v[0], v[1], v[2]));
             hv[i].z += pos.z; /* horizontal offsets from the CG, depth below the water */
         }
-    for (i = 0; i < h->ntri; i++) {
-        wise_vec3 t[3];
-        double bx[3];
-        int j, below = 0;
-        for (j = 0; j < 3; j++) {
-            int vi = h->tri[3 * i + j];
-            bx[j] = h->v[3 * vi];
-            if (h->nvert <= VERT_CACHE) {
-                t[j] = hv[vi];
-            } else {
-                const double *v = h->v + 3 * vi;
-                t[j] = m3_tmul(C, v3(v[0], v[1], v[2]));
-                t[j].z += pos.z;
-            }
-            below += t[j].z > 0.0;
-        }
-        if (below == 0) continue;
-        if (below == 3) add_triangle(&s, t[0], t[1], t[2], h->surf[i], bx);
-        else clip_triangle(&s, t, bx, h->surf[i]);
-    }
+    clip_hull(&s, h, hv, C, pos.z);
     {
         wise_immersion im = wise_immersion_default();
         im.volume = s.vol > 0.0 ? s.vol : 0.0;

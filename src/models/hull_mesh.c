@@ -7,6 +7,26 @@
 #include "core/vec.h"
 #include "core/sized.h"
 
+/* The clip's per-triangle data from the mesh (hull.h). */
+static void fill_tris(wise_hull *h)
+{
+    size_t i;
+    for (i = 0; i < h->ntri; i++) {
+        wisei_hull_tri *t = &h->tris[i];
+        int k;
+        wise_vec3 a, b, c;
+        for (k = 0; k < 3; k++) {
+            t->v[k] = h->tri[3 * i + k];
+            t->bx[k] = h->v[3 * t->v[k]];
+        }
+        t->surf = h->surf[i];
+        a = v3(h->v[3 * t->v[0]], h->v[3 * t->v[0] + 1], h->v[3 * t->v[0] + 2]);
+        b = v3(h->v[3 * t->v[1]], h->v[3 * t->v[1] + 1], h->v[3 * t->v[1] + 2]);
+        c = v3(h->v[3 * t->v[2]], h->v[3 * t->v[2] + 1], h->v[3 * t->v[2] + 2]);
+        t->area = 0.5 * v3_norm(v3_cross(v3_sub(b, a), v3_sub(c, a)));
+    }
+}
+
 static int cmp_u64(const void *a, const void *b)
 {
     uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
@@ -291,7 +311,8 @@ wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const
     h->v = (double *)malloc(3 * nv * sizeof(double));
     h->tri = (int *)malloc(3 * nt * sizeof(int));
     h->surf = (unsigned char *)malloc(nt);
-    if (!h->v || !h->tri || !h->surf) {
+    h->tris = (wisei_hull_tri *)malloc(nt * sizeof *h->tris);
+    if (!h->v || !h->tri || !h->surf || !h->tris) {
         wise_hull_destroy(h);
         return WISE_E_NOMEM;
     }
@@ -300,6 +321,7 @@ wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const
     for (i = 0; i < nt; i++) h->surf[i] = (unsigned char)(s ? s[i] : WISE_SURFACE_OTHER);
     h->nvert = nv;
     h->ntri = nt;
+    fill_tris(h);
     /* Relative to the first vertex, to keep the sums well conditioned. */
     for (i = 0; i < nt; i++) {
         wise_vec3 o = vert(v, 0), a = v3_sub(vert(v, t[3 * i]), o), b = v3_sub(vert(v, t[3 * i + 1]), o),
@@ -362,13 +384,15 @@ wise_status wisei_hull_clone(const wise_hull *src, wise_hull **out)
     h->v = (double *)malloc(3 * src->nvert * sizeof(double));
     h->tri = (int *)malloc(3 * src->ntri * sizeof(int));
     h->surf = (unsigned char *)malloc(src->ntri);
-    if (!h->v || !h->tri || !h->surf) {
+    h->tris = (wisei_hull_tri *)malloc(src->ntri * sizeof *h->tris);
+    if (!h->v || !h->tri || !h->surf || !h->tris) {
         wise_hull_destroy(h);
         return WISE_E_NOMEM;
     }
     memcpy(h->v, src->v, 3 * src->nvert * sizeof(double));
     memcpy(h->tri, src->tri, 3 * src->ntri * sizeof(int));
     memcpy(h->surf, src->surf, src->ntri);
+    memcpy(h->tris, src->tris, src->ntri * sizeof *h->tris);
     *out = h;
     return WISE_OK;
 }
@@ -379,6 +403,7 @@ void wise_hull_destroy(wise_hull *h)
     free(h->v);
     free(h->tri);
     free(h->surf);
+    free(h->tris);
     free(h);
 }
 
