@@ -36,6 +36,8 @@ struct wise_hull {
     int *tri;              /* 3 * ntri */
     unsigned char *surf;   /* ntri */
     wisei_hull_tri *tris;  /* ntri: the clip's per-triangle data */
+    double *vsoa;          /* 3 * nvert: the vertices' x, then their y, then z (the clip's) */
+    double radius;         /* m: the largest distance of a vertex from the CG */
     double volume;
     wise_vec3 centroid;
     wise_vec3 box_centre, box_half; /* body-axis bounding box: a quick dry test */

@@ -8,7 +8,7 @@
 
 /* The deepest a hull is immersed, m: WISE_HULL_MAX_DEPTH of hull.h. */
 #define WISEI_IMMERSION_MAX_DEPTH WISE_HULL_MAX_DEPTH
-#define VERT_CACHE 256 /* vertices transformed once per call, on the stack (6 KiB) */
+#define VERT_CACHE 256 /* vertices transformed once per call, on the stack */
 
 typedef struct sums {
     double vol;
@@ -65,67 +65,107 @@ static inline void add_wet(sums *s, wise_vec3 p, wise_vec3 q, wise_vec3 r, wise_
     }
 }
 
-/* Every triangle of the hull: its corners from the vertices transformed once (hv, when the hull
- * has up to VERT_CACHE of them) or each transformed here; the dry ones rejected on their depths,
- * the others cut in closed form. What is below the water is the whole triangle, the corner
- * triangle at a lone wet corner (its area the product of the two edge fractions), or the whole
- * less the corner triangle at a lone dry corner, as two triangles of the fan from a wet corner.
- * A part lies in the mesh triangle's plane, so its vector area is its fraction of the whole's:
- * one cross product a triangle, no square root (the area is the hull's, fixed). */
-static void clip_hull(sums *s, const wise_hull *h, const wise_vec3 *hv, const wise_mat3 *C, double pz)
+/* The two triangles (a, x, y) and (a, y, z) of a mesh triangle's part below the water when one
+ * corner is dry, fractions w0 and w1 of it, in one pass: add_wet twice, the shared corners'
+ * sums once. */
+static inline void add_wet2(sums *s, wise_vec3 a, wise_vec3 x, wise_vec3 y, wise_vec3 z, wise_vec3 N, double w0,
+                            double w1, double area, int surf, double ba, double bx, double by, double bz)
+{
+    double ay_x = a.x + y.x, ay_y = a.y + y.y, ay_z = a.z + y.z;
+    double s0x = ay_x + x.x, s0y = ay_y + x.y, s0z = ay_z + x.z, s1x = ay_x + z.x, s1y = ay_y + z.y,
+           s1z = ay_z + z.z;
+    double d0 = w0 * (s0x * N.x + s0y * N.y + s0z * N.z), d1 = w1 * (s1x * N.x + s1y * N.y + s1z * N.z);
+    double w = w0 + w1, z0 = w0 * N.z, z1 = w1 * N.z;
+    /* twice the edge midpoints: (a, x), (x, y) of the first, (y, z), (z, a) of the second,
+     * (a, y) of both */
+    double max = a.x + x.x, mxy = x.x + y.x, myz = y.x + z.x, mza = z.x + a.x;
+    double may = a.y + x.y, mxy_y = x.y + y.y, myz_y = y.y + z.y, mza_y = z.y + a.y;
+    s->vol += d0 + d1;
+    s->m1.x += s0x * d0 + s1x * d1;
+    s->m1.y += s0y * d0 + s1y * d1;
+    s->m1.z += s0z * d0 + s1z * d1;
+    s->a += w * N.z;
+    s->ax += z0 * s0x + z1 * s1x;
+    s->ay += z0 * s0y + z1 * s1y;
+    s->axx += z0 * (max * max + mxy * mxy) + w * N.z * (ay_x * ay_x) + z1 * (myz * myz + mza * mza);
+    s->ayy += z0 * (may * may + mxy_y * mxy_y) + w * N.z * (ay_y * ay_y) + z1 * (myz_y * myz_y + mza_y * mza_y);
+    s->axy += z0 * (max * may + mxy * mxy_y) + w * N.z * (ay_x * ay_y) + z1 * (myz * myz_y + mza * mza_y);
+    if (surf != WISE_SURFACE_NONE) {
+        double lo = ba < bx ? ba : bx, hi = ba > bx ? ba : bx;
+        lo = by < lo ? by : lo;
+        hi = by > hi ? by : hi;
+        lo = bz < lo ? bz : lo;
+        hi = bz > hi ? bz : hi;
+        s->wet[surf] += w * area;
+        s->wetm[surf].x += area * (w0 * s0x + w1 * s1x);
+        s->wetm[surf].y += area * (w0 * s0y + w1 * s1y);
+        s->wetm[surf].z += area * (w0 * s0z + w1 * s1z);
+        if (lo < s->xmin[surf]) s->xmin[surf] = lo;
+        if (hi > s->xmax[surf]) s->xmax[surf] = hi;
+    }
+}
+
+/* Every triangle of the hull: its corners from the vertices transformed once (hx, hy, hz and
+ * wet, when the hull has up to VERT_CACHE of them) or each transformed here. The dry triangles
+ * are rejected on their corners' flags, the rest cut in closed form. What is below the water is
+ * the whole triangle, the corner triangle at a lone wet corner (its area the product of the two
+ * edge fractions), or the whole less the corner triangle at a lone dry corner, as two triangles
+ * of the fan from a wet corner. A part lies in the mesh triangle's plane, so its vector area is
+ * its fraction of the whole's: one cross product a triangle, no square root (the area is fixed
+ * with the hull). */
+static void clip_hull(sums *s, const wise_hull *h, const double *hx, const double *hy, const double *hz,
+                      const unsigned char *wet, const wise_mat3 *C, double pz)
 {
     size_t i;
     int cached = h->nvert <= VERT_CACHE, k;
     for (i = 0; i < h->ntri; i++) {
         const wisei_hull_tri *t = &h->tris[i];
-        wise_vec3 p0, p1, p2, a, b, c, x, y, z = {0, 0, 0}, n;
-        double ba, bb, bc, bx, by, bz = 0.0, w0, w1 = 0.0, f, g;
-        int mask, parts = 1;
+        wise_vec3 p0, p1, p2, a, b_, c, n;
+        double ba, bb, bc, f, g;
+        int mask;
         if (cached) {
-            p0 = hv[t->v[0]], p1 = hv[t->v[1]], p2 = hv[t->v[2]];
+            int i0 = t->v[0], i1 = t->v[1], i2 = t->v[2];
+            if (!(wet[i0] | wet[i1] | wet[i2])) continue; /* dry: the common case */
+            mask = wet[i0] | wet[i1] << 1 | wet[i2] << 2;
+            p0 = v3(hx[i0], hy[i0], hz[i0]), p1 = v3(hx[i1], hy[i1], hz[i1]), p2 = v3(hx[i2], hy[i2], hz[i2]);
         } else {
             const double *v0 = h->v + 3 * t->v[0], *v1 = h->v + 3 * t->v[1], *v2 = h->v + 3 * t->v[2];
             p0 = m3_tmul(C, v3(v0[0], v0[1], v0[2]));
             p1 = m3_tmul(C, v3(v1[0], v1[1], v1[2]));
             p2 = m3_tmul(C, v3(v2[0], v2[1], v2[2]));
             p0.z += pz, p1.z += pz, p2.z += pz;
+            mask = (p0.z > 0.0) | (p1.z > 0.0) << 1 | (p2.z > 0.0) << 2;
+            if (mask == 0) continue;
         }
-        mask = (p0.z > 0.0) | (p1.z > 0.0) << 1 | (p2.z > 0.0) << 2;
-        if (mask == 0) continue;
         /* turned (keeping the winding) so that a is the lone wet corner, or c the lone dry one */
         if (mask == 1 || mask == 3 || mask == 7) {
-            a = p0, b = p1, c = p2, ba = t->bx[0], bb = t->bx[1], bc = t->bx[2];
+            a = p0, b_ = p1, c = p2, ba = t->bx[0], bb = t->bx[1], bc = t->bx[2];
         } else if (mask == 2 || mask == 6) {
-            a = p1, b = p2, c = p0, ba = t->bx[1], bb = t->bx[2], bc = t->bx[0];
+            a = p1, b_ = p2, c = p0, ba = t->bx[1], bb = t->bx[2], bc = t->bx[0];
         } else {
-            a = p2, b = p0, c = p1, ba = t->bx[2], bb = t->bx[0], bc = t->bx[1];
+            a = p2, b_ = p0, c = p1, ba = t->bx[2], bb = t->bx[0], bc = t->bx[1];
         }
-        n = v3_cross(v3_sub(b, a), v3_sub(c, a)); /* twice the vector area */
-        /* the fan (a, x, y) and, for two parts, (a, y, z) */
-        if (mask == 7) {
-            x = b, y = c, bx = bb, by = bc, w0 = 1.0;
-        } else if (mask == 1 || mask == 2 || mask == 4) {
-            /* a wet alone: (a, a + f (b - a), a + g (c - a)), fraction f g */
-            f = a.z / (a.z - b.z);
-            g = a.z / (a.z - c.z);
-            x = cut_point(a, b, f), y = cut_point(a, c, g);
-            bx = ba + f * (bb - ba), by = ba + g * (bc - ba);
-            w0 = f * g;
-        } else {
+        n = v3_cross(v3_sub(b_, a), v3_sub(c, a)); /* twice the vector area */
+        if (mask == 3 || mask == 5 || mask == 6) {
             /* c dry alone: (a, b, q) with q = b + f (c - b), fraction f, and (a, q, r) with
              * r = a + g (c - a), fraction g (1 - f) */
-            f = b.z / (b.z - c.z);
+            f = b_.z / (b_.z - c.z);
             g = a.z / (a.z - c.z);
-            x = b, y = cut_point(b, c, f), z = cut_point(a, c, g);
-            bx = bb, by = bb + f * (bc - bb), bz = ba + g * (bc - ba);
-            w0 = f;
-            w1 = g * (c.z / (c.z - b.z)); /* 1 - f without the cancellation */
-            parts = 2;
+            add_wet2(s, a, b_, cut_point(b_, c, f), cut_point(a, c, g), n, f,
+                     g * (c.z / (c.z - b_.z)), /* 1 - f without the cancellation */
+                     t->area, t->surf, ba, bb, bb + f * (bc - bb), ba + g * (bc - ba));
+            continue;
         }
-        for (k = 0; k < parts; k++) {
-            double w = k ? w1 : w0;
-            add_wet(s, a, k ? y : x, k ? z : y, n, w, w * t->area, t->surf, ba, k ? by : bx, k ? bz : by);
+        if (mask == 7) {
+            f = g = 1.0;
+        } else {
+            /* a wet alone: (a, a + f (b - a), a + g (c - a)), fraction f g */
+            f = a.z / (a.z - b_.z);
+            g = a.z / (a.z - c.z);
+            b_ = cut_point(a, b_, f), c = cut_point(a, c, g);
+            bb = ba + f * (bb - ba), bc = ba + g * (bc - ba);
         }
+        add_wet(s, a, b_, c, n, f * g, f * g * t->area, t->surf, ba, bb, bc);
     }
     /* the constant factors: the cone's volume N . S / 18 (S the sum of the corners) and its
      * moment S (N . S) / 72; the lid's n_z = N_z / 2, its first moments N_z S / 6 and its second
@@ -151,7 +191,8 @@ int wisei_hull_dry(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C)
 
 wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, wise_immersion *out)
 {
-    wise_vec3 hv[VERT_CACHE];
+    double hx[VERT_CACHE], hy[VERT_CACHE], hz[VERT_CACHE];
+    unsigned char wet[VERT_CACHE];
     sums s;
     size_t i;
     int k;
@@ -172,15 +213,22 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
         s.xmin[k] = INFINITY;
         s.xmax[k] = -INFINITY;
     }
-    /* each vertex into the horizon frame once (a hull of up to VERT_CACHE vertices; a larger
-     * one per triangle corner) */
-    if (h->nvert <= VERT_CACHE)
+    /* each vertex into the horizon frame once (a hull of up to VERT_CACHE vertices, 6 KiB on
+     * the stack; a larger one per triangle corner), from and into arrays of each coordinate, and
+     * whether it is below the water */
+    if (h->nvert <= VERT_CACHE) {
+        const double *vx = h->vsoa, *vy = vx + h->nvert, *vz = vy + h->nvert;
+        const double c00 = C->m[0][0], c10 = C->m[1][0], c20 = C->m[2][0], c01 = C->m[0][1], c11 = C->m[1][1],
+                     c21 = C->m[2][1], c02 = C->m[0][2], c12 = C->m[1][2], c22 = C->m[2][2], pz = pos.z;
         for (i = 0; i < h->nvert; i++) {
-            const double *v = h->v + 3 * i;
-            hv[i] = m3_tmul(C, v3(v[0], v[1], v[2]));
-            hv[i].z += pos.z; /* horizontal offsets from the CG, depth below the water */
+            hx[i] = c00 * vx[i] + c10 * vy[i] + c20 * vz[i];
+            hy[i] = c01 * vx[i] + c11 * vy[i] + c21 * vz[i];
+            /* horizontal offsets from the CG, depth below the water */
+            hz[i] = c02 * vx[i] + c12 * vy[i] + c22 * vz[i] + pz;
+            wet[i] = hz[i] > 0.0;
         }
-    clip_hull(&s, h, hv, C, pos.z);
+    }
+    clip_hull(&s, h, hx, hy, hz, wet, C, pos.z);
     {
         wise_immersion im = wise_immersion_default();
         im.volume = s.vol > 0.0 ? s.vol : 0.0;

@@ -7,24 +7,36 @@
 #include "core/vec.h"
 #include "core/sized.h"
 
-/* The clip's per-triangle data from the mesh (hull.h). */
-static void fill_tris(wise_hull *h)
+static wise_vec3 vert(const double *v, int i) { return v3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); }
+
+/* What the clip needs (hull.h), from the mesh: the vertices by coordinate, each triangle's
+ * corners, surface, corners' body x and area, and the hull's radius. Errors: WISE_E_NOMEM. */
+static wise_status fill_clip_data(wise_hull *h)
 {
-    size_t i;
-    for (i = 0; i < h->ntri; i++) {
+    size_t nv = h->nvert, nt = h->ntri, i;
+    h->tris = (wisei_hull_tri *)malloc(nt * sizeof *h->tris);
+    h->vsoa = (double *)malloc(3 * nv * sizeof *h->vsoa);
+    if (!h->tris || !h->vsoa) return WISE_E_NOMEM;
+    h->radius = 0.0;
+    for (i = 0; i < nv; i++) {
+        wise_vec3 p = vert(h->v, (int)i);
+        h->vsoa[i] = p.x;
+        h->vsoa[nv + i] = p.y;
+        h->vsoa[2 * nv + i] = p.z;
+        h->radius = fmax(h->radius, v3_norm(p));
+    }
+    for (i = 0; i < nt; i++) {
         wisei_hull_tri *t = &h->tris[i];
         int k;
-        wise_vec3 a, b, c;
         for (k = 0; k < 3; k++) {
             t->v[k] = h->tri[3 * i + k];
             t->bx[k] = h->v[3 * t->v[k]];
         }
         t->surf = h->surf[i];
-        a = v3(h->v[3 * t->v[0]], h->v[3 * t->v[0] + 1], h->v[3 * t->v[0] + 2]);
-        b = v3(h->v[3 * t->v[1]], h->v[3 * t->v[1] + 1], h->v[3 * t->v[1] + 2]);
-        c = v3(h->v[3 * t->v[2]], h->v[3 * t->v[2] + 1], h->v[3 * t->v[2] + 2]);
-        t->area = 0.5 * v3_norm(v3_cross(v3_sub(b, a), v3_sub(c, a)));
+        t->area = 0.5 * v3_norm(v3_cross(v3_sub(vert(h->v, t->v[1]), vert(h->v, t->v[0])),
+                                         v3_sub(vert(h->v, t->v[2]), vert(h->v, t->v[0]))));
     }
+    return WISE_OK;
 }
 
 static int cmp_u64(const void *a, const void *b)
@@ -59,7 +71,6 @@ static wise_status check_closed(const int *t, size_t nt, size_t nv)
     return st;
 }
 
-static wise_vec3 vert(const double *v, int i) { return v3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); }
 
 static size_t find_root(size_t *parent, size_t i)
 {
@@ -311,8 +322,7 @@ wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const
     h->v = (double *)malloc(3 * nv * sizeof(double));
     h->tri = (int *)malloc(3 * nt * sizeof(int));
     h->surf = (unsigned char *)malloc(nt);
-    h->tris = (wisei_hull_tri *)malloc(nt * sizeof *h->tris);
-    if (!h->v || !h->tri || !h->surf || !h->tris) {
+    if (!h->v || !h->tri || !h->surf) {
         wise_hull_destroy(h);
         return WISE_E_NOMEM;
     }
@@ -321,7 +331,10 @@ wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const
     for (i = 0; i < nt; i++) h->surf[i] = (unsigned char)(s ? s[i] : WISE_SURFACE_OTHER);
     h->nvert = nv;
     h->ntri = nt;
-    fill_tris(h);
+    if (fill_clip_data(h) != WISE_OK) {
+        wise_hull_destroy(h);
+        return WISE_E_NOMEM;
+    }
     /* Relative to the first vertex, to keep the sums well conditioned. */
     for (i = 0; i < nt; i++) {
         wise_vec3 o = vert(v, 0), a = v3_sub(vert(v, t[3 * i]), o), b = v3_sub(vert(v, t[3 * i + 1]), o),
@@ -385,7 +398,8 @@ wise_status wisei_hull_clone(const wise_hull *src, wise_hull **out)
     h->tri = (int *)malloc(3 * src->ntri * sizeof(int));
     h->surf = (unsigned char *)malloc(src->ntri);
     h->tris = (wisei_hull_tri *)malloc(src->ntri * sizeof *h->tris);
-    if (!h->v || !h->tri || !h->surf || !h->tris) {
+    h->vsoa = (double *)malloc(3 * src->nvert * sizeof(double));
+    if (!h->v || !h->tri || !h->surf || !h->tris || !h->vsoa) {
         wise_hull_destroy(h);
         return WISE_E_NOMEM;
     }
@@ -393,6 +407,7 @@ wise_status wisei_hull_clone(const wise_hull *src, wise_hull **out)
     memcpy(h->tri, src->tri, 3 * src->ntri * sizeof(int));
     memcpy(h->surf, src->surf, src->ntri);
     memcpy(h->tris, src->tris, src->ntri * sizeof *h->tris);
+    memcpy(h->vsoa, src->vsoa, 3 * src->nvert * sizeof(double));
     *out = h;
     return WISE_OK;
 }
@@ -404,6 +419,7 @@ void wise_hull_destroy(wise_hull *h)
     free(h->tri);
     free(h->surf);
     free(h->tris);
+    free(h->vsoa);
     free(h);
 }
 
