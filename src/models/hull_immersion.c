@@ -220,17 +220,28 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
         const double *vx = h->vsoa, *vy = vx + h->nvert, *vz = vy + h->nvert;
         const double c00 = C->m[0][0], c10 = C->m[1][0], c20 = C->m[2][0], c01 = C->m[0][1], c11 = C->m[1][1],
                      c21 = C->m[2][1], c02 = C->m[0][2], c12 = C->m[1][2], c22 = C->m[2][2], pz = pos.z;
-        for (i = 0; i < h->nvert; i++) {
+        /* two at a time, which the compiler can pair in vector registers */
+        for (i = 0; i + 1 < h->nvert; i += 2) {
             hx[i] = c00 * vx[i] + c10 * vy[i] + c20 * vz[i];
+            hx[i + 1] = c00 * vx[i + 1] + c10 * vy[i + 1] + c20 * vz[i + 1];
             hy[i] = c01 * vx[i] + c11 * vy[i] + c21 * vz[i];
+            hy[i + 1] = c01 * vx[i + 1] + c11 * vy[i + 1] + c21 * vz[i + 1];
             /* horizontal offsets from the CG, depth below the water */
             hz[i] = c02 * vx[i] + c12 * vy[i] + c22 * vz[i] + pz;
-            wet[i] = hz[i] > 0.0;
+            hz[i + 1] = c02 * vx[i + 1] + c12 * vy[i + 1] + c22 * vz[i + 1] + pz;
         }
+        for (; i < h->nvert; i++) {
+            hx[i] = c00 * vx[i] + c10 * vy[i] + c20 * vz[i];
+            hy[i] = c01 * vx[i] + c11 * vy[i] + c21 * vz[i];
+            hz[i] = c02 * vx[i] + c12 * vy[i] + c22 * vz[i] + pz;
+        }
+        for (i = 0; i < h->nvert; i++) wet[i] = hz[i] > 0.0;
     }
     clip_hull(&s, h, hx, hy, hz, wet, C, pos.z);
     {
-        wise_immersion im = wise_immersion_default();
+        wise_immersion im;
+        memset(&im, 0, sizeof im); /* wise_immersion_default, without the call */
+        im.size = sizeof im;
         im.volume = s.vol > 0.0 ? s.vol : 0.0;
         im.buoyancy_centre = v3(0, 0, 0);
         if (s.vol > 0.0) im.buoyancy_centre = m3_mul(C, v3_sub(v3_scale(s.m1, 1.0 / s.vol), v3(0, 0, pos.z)));
