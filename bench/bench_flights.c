@@ -65,17 +65,22 @@ int main(void)
         wise_scenario_destroy(s);
     }
     {
-        /* RK45 at the loosest tolerance whose summary stays within tools/step_study.py's
-         * tolerances of the take-off at dt 1e-4 (checked there: 1e-5 passes on either hull
-         * model, 1e-4 does not) */
+        /* RK45 at a tolerance whose summary stays within tools/step_study.py's tolerances of
+         * the take-off at dt 1e-4 (checked there: 1e-5 passes on either hull model, 1e-4 does
+         * not), and on the exact clip at the loosest that passes (3e-5: H at 31 s within 0.35
+         * of its 1 cm; 5e-5 is 1.26 off) */
         const char *exact[2] = {"run.integrator=rk45", "run.rtol=1e-5"},
-                   *table[3] = {"run.integrator=rk45", "run.rtol=1e-5", "craft.hydro=hull-table"};
-        wise_scenario *a = with_keys("takeoff", exact, 2), *b = with_keys("takeoff", table, 3);
-        if (!a || !b) return 1;
+                   *table[3] = {"run.integrator=rk45", "run.rtol=1e-5", "craft.hydro=hull-table"},
+                   *loose[2] = {"run.integrator=rk45", "run.rtol=3e-5"};
+        wise_scenario *a = with_keys("takeoff", exact, 2), *b = with_keys("takeoff", table, 3),
+                      *c = with_keys("takeoff", loose, 2);
+        if (!a || !b || !c) return 1;
         fly("takeoff", a);
         fly("takeoff, hull-table", b);
+        fly("takeoff", c);
         wise_scenario_destroy(a);
         wise_scenario_destroy(b);
+        wise_scenario_destroy(c);
     }
     return 0;
 }
