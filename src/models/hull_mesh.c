@@ -7,6 +7,38 @@
 #include "core/vec.h"
 #include "core/sized.h"
 
+static wise_vec3 vert(const double *v, int i) { return v3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); }
+
+/* What the clip needs (hull.h), from the mesh: the vertices by coordinate, each triangle's
+ * corners, surface, corners' body x and area, and the hull's radius. Errors: WISE_E_NOMEM. */
+static wise_status fill_clip_data(wise_hull *h)
+{
+    size_t nv = h->nvert, nt = h->ntri, i;
+    h->tris = (wisei_hull_tri *)malloc(nt * sizeof *h->tris);
+    h->vsoa = (double *)malloc(3 * nv * sizeof *h->vsoa);
+    if (!h->tris || !h->vsoa) return WISE_E_NOMEM;
+    h->radius = 0.0;
+    for (i = 0; i < nv; i++) {
+        wise_vec3 p = vert(h->v, (int)i);
+        h->vsoa[i] = p.x;
+        h->vsoa[nv + i] = p.y;
+        h->vsoa[2 * nv + i] = p.z;
+        h->radius = fmax(h->radius, v3_norm(p));
+    }
+    for (i = 0; i < nt; i++) {
+        wisei_hull_tri *t = &h->tris[i];
+        int k;
+        for (k = 0; k < 3; k++) {
+            t->v[k] = h->tri[3 * i + k];
+            t->bx[k] = h->v[3 * t->v[k]];
+        }
+        t->surf = h->surf[i];
+        t->area = 0.5 * v3_norm(v3_cross(v3_sub(vert(h->v, t->v[1]), vert(h->v, t->v[0])),
+                                         v3_sub(vert(h->v, t->v[2]), vert(h->v, t->v[0]))));
+    }
+    return WISE_OK;
+}
+
 static int cmp_u64(const void *a, const void *b)
 {
     uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
@@ -39,7 +71,6 @@ static wise_status check_closed(const int *t, size_t nt, size_t nv)
     return st;
 }
 
-static wise_vec3 vert(const double *v, int i) { return v3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); }
 
 static size_t find_root(size_t *parent, size_t i)
 {
@@ -300,6 +331,10 @@ wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const
     for (i = 0; i < nt; i++) h->surf[i] = (unsigned char)(s ? s[i] : WISE_SURFACE_OTHER);
     h->nvert = nv;
     h->ntri = nt;
+    if (fill_clip_data(h) != WISE_OK) {
+        wise_hull_destroy(h);
+        return WISE_E_NOMEM;
+    }
     /* Relative to the first vertex, to keep the sums well conditioned. */
     for (i = 0; i < nt; i++) {
         wise_vec3 o = vert(v, 0), a = v3_sub(vert(v, t[3 * i]), o), b = v3_sub(vert(v, t[3 * i + 1]), o),
@@ -362,13 +397,17 @@ wise_status wisei_hull_clone(const wise_hull *src, wise_hull **out)
     h->v = (double *)malloc(3 * src->nvert * sizeof(double));
     h->tri = (int *)malloc(3 * src->ntri * sizeof(int));
     h->surf = (unsigned char *)malloc(src->ntri);
-    if (!h->v || !h->tri || !h->surf) {
+    h->tris = (wisei_hull_tri *)malloc(src->ntri * sizeof *h->tris);
+    h->vsoa = (double *)malloc(3 * src->nvert * sizeof(double));
+    if (!h->v || !h->tri || !h->surf || !h->tris || !h->vsoa) {
         wise_hull_destroy(h);
         return WISE_E_NOMEM;
     }
     memcpy(h->v, src->v, 3 * src->nvert * sizeof(double));
     memcpy(h->tri, src->tri, 3 * src->ntri * sizeof(int));
     memcpy(h->surf, src->surf, src->ntri);
+    memcpy(h->tris, src->tris, src->ntri * sizeof *h->tris);
+    memcpy(h->vsoa, src->vsoa, 3 * src->nvert * sizeof(double));
     *out = h;
     return WISE_OK;
 }
@@ -379,6 +418,8 @@ void wise_hull_destroy(wise_hull *h)
     free(h->v);
     free(h->tri);
     free(h->surf);
+    free(h->tris);
+    free(h->vsoa);
     free(h);
 }
 
