@@ -172,6 +172,25 @@ static double hull_size(const mesh *m)
 }
 
 /* One water plane: the library's immersion against the reference's, and whether it was cut. */
+/* The hull model's own entry (wisei_hull_wet_sums, no wise_immersion built) gives the public
+ * immersion's figures bit for bit: the same sums, the same arithmetic after them. */
+static void same_as_model(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, const wise_immersion *im)
+{
+    wisei_hull_wet w;
+    double wet = 0.0;
+    int k;
+    memset(&w, 0x5a, sizeof w); /* written in full, or the garbage shows */
+    assert_ok(wisei_hull_wet_sums(h, pos, C, &w));
+    for (k = 1; k < WISE_SURFACE_COUNT; k++) wet += im->wetted_area[k];
+    assert_true(w.volume == im->volume);
+    assert_true(w.cb.x == im->buoyancy_centre.x && w.cb.y == im->buoyancy_centre.y &&
+                w.cb.z == im->buoyancy_centre.z);
+    assert_true(w.wp_a == im->waterplane_area && w.wp_x == im->waterplane_x && w.wp_y == im->waterplane_y);
+    assert_true(w.wp_xx == im->waterplane_xx && w.wp_yy == im->waterplane_yy && w.wp_xy == im->waterplane_xy);
+    assert_true(w.wet_area == wet);
+    assert_true(w.x_min == im->wetted_x_min && w.x_max == im->wetted_x_max);
+}
+
 static int compare(const wise_hull *h, const mesh *m, double L, const wise_mat3 *C, double pz)
 {
     wise_immersion im = wise_immersion_default();
@@ -223,6 +242,7 @@ static int compare(const wise_hull *h, const mesh *m, double L, const wise_mat3 
         near(im.wetted_x_min, xmin, L, 7);
         near(im.wetted_x_max, xmax, L, 7);
     }
+    same_as_model(h, pos, C, &im);
     return s.a != 0.0; /* the plane cuts the hull */
 }
 
@@ -272,6 +292,20 @@ static void sweep(wise_hull *h, unsigned seed, int nrandom, int upright_faces)
         compare(h, &m, L, &C, 3.0 * L);  /* wholly wet */
         assert_ok(wise_hull_immersion(h, tv3(0, 0, 3.0 * L), &C, &im));
         assert_true(fabs(im.volume - vol) <= 1e-12 * L * L * L);
+    }
+    {
+        /* the model's entry refuses what the public one refuses, and leaves its output alone */
+        wise_mat3 I = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+        wisei_hull_wet w, w0;
+        memset(&w, 0x5a, sizeof w);
+        w0 = w;
+        assert_int_equal(wisei_hull_wet_sums(NULL, tv3(0, 0, 0), &I, &w), WISE_E_NULL);
+        assert_int_equal(wisei_hull_wet_sums(h, tv3(0, NAN, 0), &I, &w), WISE_E_NONFINITE);
+        I.m[1][1] = INFINITY;
+        assert_int_equal(wisei_hull_wet_sums(h, tv3(0, 0, 0), &I, &w), WISE_E_NONFINITE);
+        I.m[1][1] = 1.0;
+        assert_int_equal(wisei_hull_wet_sums(h, tv3(0, 0, 2.0 * WISE_HULL_MAX_DEPTH), &I, &w), WISE_E_RANGE);
+        assert_memory_equal(&w, &w0, sizeof w);
     }
     free_mesh(&m);
 }

@@ -48,6 +48,23 @@ struct wise_hull {
  * wholly above the water: the common case in flight, decided in a dozen multiplications. */
 int wisei_hull_dry(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C);
 
+/* What the hull model needs of an immersion (wise_immersion without the per-surface centroids
+ * and lengths), the same arithmetic: volume m^3, buoyancy centre m (body axes), waterplane
+ * moments about the CG's vertical (m^2, m^3, m^4), the wetted area of the surfaces but
+ * WISE_SURFACE_NONE (m^2) and the wetted extent along body x (m). */
+typedef struct wisei_hull_wet {
+    double volume;
+    wise_vec3 cb;
+    double wp_a, wp_x, wp_y, wp_xx, wp_yy, wp_xy;
+    double wet_area;
+    double x_min, x_max;
+} wisei_hull_wet;
+
+/* The immersion's figures the hull model uses, as wise_hull_immersion computes them (equal to its
+ * output's fields bit for bit), without building a wise_immersion: the model's per-evaluation
+ * path. Errors as wise_hull_immersion's; out is written only on WISE_OK. */
+wise_status wisei_hull_wet_sums(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, wisei_hull_wet *out);
+
 /* Creates the hull struct from a validated-to-be mesh (copies the arrays). */
 wise_status wisei_hull_from_mesh(const double *v, size_t nv, const int *t, const int *s, size_t nt,
                                  wise_hull **out);

@@ -189,29 +189,25 @@ int wisei_hull_dry(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C)
     return zmax < 0.0;
 }
 
-wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, wise_immersion *out)
+/* The checks and the sums of an immersion, shared by wise_hull_immersion and the hull model's
+ * wisei_hull_wet_sums: WISE_OK with *dry set when the bounding box is above the water (s then
+ * untouched), or the sums of the clip. */
+static wise_status immerse(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, sums *out, int *dry)
 {
+    sums sl, *s = &sl; /* summed in a local, copied out once: the compiler keeps the sums closer */
     double hx[VERT_CACHE], hy[VERT_CACHE], hz[VERT_CACHE];
     unsigned char wet[VERT_CACHE];
-    sums s;
     size_t i;
     int k;
-    size_t n;
-    if (!h || !C || !out) return WISE_E_NULL;
-    n = out->size;
-    if (!WISEI_SIZE_OK(wise_immersion, n)) return WISE_E_SIZE;
     if (!v3_finite(pos) || !wisei_all_finite(&C->m[0][0], 9)) return WISE_E_NONFINITE;
     /* Deeper than any water, the moments about the surface overflow: refused, not infinite. */
     if (fabs(pos.z) > WISEI_IMMERSION_MAX_DEPTH) return WISE_E_RANGE;
-    if (wisei_hull_dry(h, pos, C)) {
-        memset(out, 0, n);
-        out->size = n;
-        return WISE_OK;
-    }
-    memset(&s, 0, sizeof s);
+    *dry = wisei_hull_dry(h, pos, C);
+    if (*dry) return WISE_OK;
+    memset(s, 0, sizeof *s);
     for (k = 0; k < WISE_SURFACE_COUNT; k++) {
-        s.xmin[k] = INFINITY;
-        s.xmax[k] = -INFINITY;
+        s->xmin[k] = INFINITY;
+        s->xmax[k] = -INFINITY;
     }
     /* each vertex into the horizon frame once (a hull of up to VERT_CACHE vertices, 6 KiB on
      * the stack; a larger one per triangle corner), from and into arrays of each coordinate, and
@@ -237,43 +233,111 @@ wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_ma
         }
         for (i = 0; i < h->nvert; i++) wet[i] = hz[i] > 0.0;
     }
-    clip_hull(&s, h, hx, hy, hz, wet, C, pos.z);
+    clip_hull(s, h, hx, hy, hz, wet, C, pos.z);
+    *out = sl;
+    return WISE_OK;
+}
+
+/* The volume and its centre from the sums (0 and the origin when nothing is below the water). */
+static void sums_volume(const sums *s, wise_vec3 pos, const wise_mat3 *C, double *volume, wise_vec3 *cb)
+{
+    *volume = s->vol > 0.0 ? s->vol : 0.0;
+    *cb = v3(0, 0, 0);
+    if (s->vol > 0.0) *cb = m3_mul(C, v3_sub(v3_scale(s->m1, 1.0 / s->vol), v3(0, 0, pos.z)));
+}
+
+/* The wetted extent along body x over the surfaces that have a wetted area (0, 0 if none). */
+static void sums_extent(const sums *s, double *x_min, double *x_max)
+{
+    int k;
+    *x_min = *x_max = 0.0;
+    for (k = 0; k < WISE_SURFACE_COUNT; k++) {
+        if (s->wet[k] > 0.0) {
+            if (*x_min == *x_max) {
+                *x_min = s->xmin[k];
+                *x_max = s->xmax[k];
+            } else {
+                *x_min = fmin(*x_min, s->xmin[k]);
+                *x_max = fmax(*x_max, s->xmax[k]);
+            }
+        }
+    }
+}
+
+/* The immersion's refusal of what overflowed (the same test for both entries). */
+static int sums_finite(double volume, wise_vec3 cb, const sums *s)
+{
+    return isfinite(volume) && v3_finite(cb) && isfinite(s->axx) && isfinite(s->ayy) && isfinite(s->axy);
+}
+
+wise_status wise_hull_immersion(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, wise_immersion *out)
+{
+    sums s;
+    int k, dry;
+    size_t n;
+    wise_status st;
+    if (!h || !C || !out) return WISE_E_NULL;
+    n = out->size;
+    if (!WISEI_SIZE_OK(wise_immersion, n)) return WISE_E_SIZE;
+    if ((st = immerse(h, pos, C, &s, &dry)) != WISE_OK) return st;
+    if (dry) {
+        memset(out, 0, n);
+        out->size = n;
+        return WISE_OK;
+    }
     {
         wise_immersion im;
         memset(&im, 0, sizeof im); /* wise_immersion_default, without the call */
         im.size = sizeof im;
-        im.volume = s.vol > 0.0 ? s.vol : 0.0;
-        im.buoyancy_centre = v3(0, 0, 0);
-        if (s.vol > 0.0) im.buoyancy_centre = m3_mul(C, v3_sub(v3_scale(s.m1, 1.0 / s.vol), v3(0, 0, pos.z)));
+        sums_volume(&s, pos, C, &im.volume, &im.buoyancy_centre);
         im.waterplane_area = s.a;
         im.waterplane_x = s.ax;
         im.waterplane_y = s.ay;
         im.waterplane_xx = s.axx;
         im.waterplane_yy = s.ayy;
         im.waterplane_xy = s.axy;
-        im.wetted_x_min = im.wetted_x_max = 0.0;
+        sums_extent(&s, &im.wetted_x_min, &im.wetted_x_max);
         for (k = 0; k < WISE_SURFACE_COUNT; k++) {
-            if (s.wet[k] > 0.0) {
-                if (im.wetted_x_min == im.wetted_x_max) {
-                    im.wetted_x_min = s.xmin[k];
-                    im.wetted_x_max = s.xmax[k];
-                } else {
-                    im.wetted_x_min = fmin(im.wetted_x_min, s.xmin[k]);
-                    im.wetted_x_max = fmax(im.wetted_x_max, s.xmax[k]);
-                }
-            }
             im.wetted_area[k] = s.wet[k];
             if (s.wet[k] > 0.0) {
                 im.wetted_centre[k] = m3_mul(C, v3_sub(v3_scale(s.wetm[k], 1.0 / s.wet[k]), v3(0, 0, pos.z)));
                 im.wetted_length[k] = s.xmax[k] - s.xmin[k];
             }
         }
-        if (!isfinite(im.volume) || !v3_finite(im.buoyancy_centre) || !isfinite(im.waterplane_xx) ||
-            !isfinite(im.waterplane_yy) || !isfinite(im.waterplane_xy))
-            return WISE_E_RANGE;
+        if (!sums_finite(im.volume, im.buoyancy_centre, &s)) return WISE_E_RANGE;
         memcpy(out, &im, n);
         out->size = n;
     }
+    return WISE_OK;
+}
+
+wise_status wisei_hull_wet_sums(const wise_hull *h, wise_vec3 pos, const wise_mat3 *C, wisei_hull_wet *out)
+{
+    sums s;
+    double volume;
+    wise_vec3 cb;
+    int k, dry;
+    wise_status st;
+    if (!h || !C || !out) return WISE_E_NULL;
+    if ((st = immerse(h, pos, C, &s, &dry)) != WISE_OK) return st;
+    if (dry) {
+        memset(out, 0, sizeof *out);
+        return WISE_OK;
+    }
+    sums_volume(&s, pos, C, &volume, &cb);
+    if (!sums_finite(volume, cb, &s)) return WISE_E_RANGE;
+    out->volume = volume;
+    out->cb = cb;
+    out->wp_a = s.a;
+    out->wp_x = s.ax;
+    out->wp_y = s.ay;
+    out->wp_xx = s.axx;
+    out->wp_yy = s.ayy;
+    out->wp_xy = s.axy;
+    /* summed in wise_immersion's order of the surfaces, from 0.0, as the model summed them */
+    out->wet_area = 0.0;
+    for (k = 1; k < WISE_SURFACE_COUNT; k++) out->wet_area += s.wet[k];
+    sums_extent(&s, &out->x_min, &out->x_max);
     return WISE_OK;
 }
 

@@ -56,23 +56,21 @@ static void finish_geometry(const wise_hull *h, const wise_condition *c, wisei_h
 
 wise_status wisei_hull_geometry(const wise_hull *h, const wise_condition *c, wisei_hydro_geom *g)
 {
-    wise_immersion im = wise_immersion_default();
-    wise_status st = wise_hull_immersion(h, c->pos_ned, &c->dcm, &im);
-    int k;
+    wisei_hull_wet w;
+    wise_status st = wisei_hull_wet_sums(h, c->pos_ned, &c->dcm, &w); /* wise_hull_immersion's figures */
     if (st != WISE_OK) return st;
-    g->volume = im.volume;
-    g->cb = im.buoyancy_centre;
-    g->wp_a = im.waterplane_area;
-    g->wp_x = im.waterplane_x;
-    g->wp_y = im.waterplane_y;
-    g->wp_xx = im.waterplane_xx;
-    g->wp_yy = im.waterplane_yy;
-    g->wp_xy = im.waterplane_xy;
-    g->wet_area = 0.0;
-    for (k = 1; k < WISE_SURFACE_COUNT; k++) g->wet_area += im.wetted_area[k];
-    g->x_min = im.wetted_x_min;
-    g->x_max = im.wetted_x_max;
-    g->wet_length = im.wetted_x_max - im.wetted_x_min;
+    g->volume = w.volume;
+    g->cb = w.cb;
+    g->wp_a = w.wp_a;
+    g->wp_x = w.wp_x;
+    g->wp_y = w.wp_y;
+    g->wp_xx = w.wp_xx;
+    g->wp_yy = w.wp_yy;
+    g->wp_xy = w.wp_xy;
+    g->wet_area = w.wet_area;
+    g->x_min = w.x_min;
+    g->x_max = w.x_max;
+    g->wet_length = w.x_max - w.x_min;
     finish_geometry(h, c, g);
     return WISE_OK;
 }
