@@ -68,19 +68,27 @@ int main(void)
         /* RK45 at a tolerance whose summary stays within tools/step_study.py's tolerances of
          * the take-off at dt 1e-4 (checked there: 1e-5 passes on either hull model, 1e-4 does
          * not), and on the exact clip at the loosest that passes (3e-5: H at 31 s within 0.35
-         * of its 1 cm; 5e-5 is 1.26 off) */
+         * of its 1 cm; 5e-5 is 1.26 off); then with its largest step raised from the default
+         * 0.05 s, which bounds 680 of the 721 steps at 1e-5 (flown by make steps-check too) */
         const char *exact[2] = {"run.integrator=rk45", "run.rtol=1e-5"},
                    *table[3] = {"run.integrator=rk45", "run.rtol=1e-5", "craft.hydro=hull-table"},
-                   *loose[2] = {"run.integrator=rk45", "run.rtol=3e-5"};
+                   *loose[2] = {"run.integrator=rk45", "run.rtol=3e-5"},
+                   *longer[3] = {"run.integrator=rk45", "run.rtol=1e-5", "run.max_step=0.2"},
+                   *tight[3] = {"run.integrator=rk45", "run.rtol=5e-6", "run.max_step=0.4"};
         wise_scenario *a = with_keys("takeoff", exact, 2), *b = with_keys("takeoff", table, 3),
-                      *c = with_keys("takeoff", loose, 2);
-        if (!a || !b || !c) return 1;
+                      *c = with_keys("takeoff", loose, 2), *d = with_keys("takeoff", longer, 3),
+                      *e = with_keys("takeoff", tight, 3);
+        if (!a || !b || !c || !d || !e) return 1;
         fly("takeoff", a);
         fly("takeoff, hull-table", b);
         fly("takeoff", c);
+        fly("takeoff, max_step 0.2", d);
+        fly("takeoff, max_step 0.4", e);
         wise_scenario_destroy(a);
         wise_scenario_destroy(b);
         wise_scenario_destroy(c);
+        wise_scenario_destroy(d);
+        wise_scenario_destroy(e);
     }
     return 0;
 }

@@ -23,6 +23,9 @@ static void test_reader_refusals(void **state)
     refused("[run]\nend = ten\n", 2, "needs a number");
     refused("[run]\nend = -1\n", 2, "outside");
     refused("[run]\nintegrator = euler\n", 2, "cannot be 'euler'");
+    refused("[run]\nmax_step = 0\n", 2, "outside");
+    refused("[run]\nmax_step = 11\n", 2, "outside");
+    refused("[run]\nmax_step = long\n", 2, "needs a number");
     refused("end = 10\n", 1, "before any [section]");
     refused("[run]\nend\n", 2, "key = value");
     refused("[schedule]\nelevator = step 0:0 5:1 3:2\n", 2, "must increase");
@@ -190,6 +193,32 @@ static void test_takeoff(void **state)
     assert_close(get(&s, "lift-off (H = 0.72 m)"), 26.0, 1.5);
     assert_close(get(&s, "take-off distance"), 500.0, 150.0);
     assert_true(get(&s, "H at 31 s") > 3.0);
+}
+
+/* RK45's largest step from the file: the shipped cruise (5 s of it) by RK45 takes at least one
+ * step per 0.05 s by default, the same steps when the file says 0.05, and fewer when it allows
+ * 0.5 s (the cruise is calm: the error allows long steps). */
+static long rk45_steps(const char *max_step)
+{
+    const char *text = wise_scenario_builtin_text("cruise");
+    const char *set[4] = {"run.end=5", "run.integrator=rk45", "run.rtol=1e-6", max_step};
+    wise_scenario *sc = NULL;
+    wise_summary s = wise_summary_default();
+    assert_ok(wise_scenario_parse_set(text, strlen(text), "cruise", set, max_step ? 4 : 3, &sc, NULL));
+    assert_ok(wise_scenario_run(sc, NULL, 0, NULL, &s));
+    assert_ok(s.run_status);
+    assert_close(s.t_end, 5.0, 1e-9);
+    wise_scenario_destroy(sc);
+    return s.steps;
+}
+
+static void test_max_step(void **state)
+{
+    long dflt = rk45_steps(NULL), same = rk45_steps("run.max_step=0.05"), longer = rk45_steps("run.max_step=0.5");
+    (void)state;
+    assert_true(dflt >= 100);
+    assert_int_equal(same, dflt);
+    assert_true(longer < dflt / 2);
 }
 
 /* Table 4.2: V and H hold (the trim issue: 0.1 m/s and 0.02 m). */
@@ -386,6 +415,7 @@ int main(void)
         cmocka_unit_test(test_start_at_the_crafts_cruise),
         cmocka_unit_test(test_builtins_parse),
         cmocka_unit_test(test_takeoff),
+        cmocka_unit_test(test_max_step),
         cmocka_unit_test(test_summary_keys),
         cmocka_unit_test(test_cruise),
         cmocka_unit_test(test_turn),

@@ -10,13 +10,18 @@ turn rates 0.01 deg/s. Without --check it
 flies each scenario at each candidate step and prints the largest that passes, and every one
 smaller that also passes. With --check it flies each at the step its file gives and fails when a
 figure is outside its tolerance: what make check runs, so that a faster default never buys a
-different answer silently.
+different answer silently; and the RK45 settings the benchmarks quote (RK45_QUOTED) the same way.
 """
 import json
 import math
 import subprocess
 import sys
 
+# RK45 settings that docs/benchmarks.md quotes for a flight (--set keys): --check flies them too
+RK45_QUOTED = {
+    "takeoff": (("run.integrator=rk45", "run.rtol=1e-5", "run.max_step=0.2"),
+                ("run.integrator=rk45", "run.rtol=5e-6", "run.max_step=0.4")),
+}
 CANDIDATES = (0.001, 0.002, 0.004, 0.005, 0.008, 0.01, 0.0125, 0.02, 0.025, 0.04, 0.05, 0.1)
 REFERENCE = 1e-4
 
@@ -35,8 +40,10 @@ def tolerance(label, unit):
     return None
 
 
-def fly(wise, name, dt=None):
+def fly(wise, name, dt=None, sets=()):
     cmd = [wise, "run", name, "--json"] + (["--set", "run.dt=%r" % dt] if dt else [])
+    for s in sets:
+        cmd += ["--set", s]
     out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode not in (0, 1):
         raise SystemExit("step_study: %s: %s" % (" ".join(cmd), out.stderr.strip()))
@@ -95,6 +102,14 @@ def main():
             fails += len(bad)
             print("step-check: %-16s dt %-7g every figure within tolerance of dt 1e-4%s" % (
                 name, dt, "" if not bad else ": NO"))
+            for sets in RK45_QUOTED.get(name, ()):
+                what = " ".join(s.split(".", 1)[1] for s in sets)
+                bad = compare(ref, fly(wise, name, None, sets)[0])
+                for label, v0, v1, tol in bad:
+                    print("step-check: %s with %s: %s = %s, at dt 1e-4 %s (tolerance %g)" % (name, what, label, v1, v0, tol))
+                fails += len(bad)
+                print("step-check: %-16s %s: every figure within tolerance of dt 1e-4%s" % (
+                    name, what, "" if not bad else ": NO"))
             continue
         passing = []
         for dt in CANDIDATES:

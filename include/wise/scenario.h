@@ -1,7 +1,7 @@
 /* libwise: scenario files, the thesis' four flights, and their summaries.
  *
  * A scenario is a small INI-style text file (wise-scenario(5) documents every key):
- *   [run]      end (s), integrator (rk4|rk45), dt (s), rtol, atol, output_rate (Hz)
+ *   [run]      end (s), integrator (rk4|rk45), dt (s), rtol, atol, max_step (s), output_rate (Hz)
  *   [craft]    craft (a shipped craft's name: wise_design_builtin_name; default the first) or
  *              file (a craft folder, relative to the scenario file); mass (kg; default the
  *              craft's design mass); the options of design.h's vocabulary: thrust (table|esdu|vp),

@@ -70,6 +70,7 @@ static wise_status key_run(reader *rd, const char *k, char *v)
     if (strcmp(k, "dt") == 0) return one_number(rd, k, v, 1e-5, 0.1, &s->dt);
     if (strcmp(k, "rtol") == 0) return one_number(rd, k, v, 1e-12, 1e-2, &s->rtol);
     if (strcmp(k, "atol") == 0) return one_number(rd, k, v, 1e-14, 1e-2, &s->atol);
+    if (strcmp(k, "max_step") == 0) return one_number(rd, k, v, 1e-5, 10, &s->max_step);
     if (strcmp(k, "output_rate") == 0) return one_number(rd, k, v, 0, 1000, &s->output_rate);
     if (strcmp(k, "integrator") == 0) return choice(rd, k, wisei_trim(v), integ, &s->integrator);
     if (strcmp(k, "name") == 0) {
@@ -366,6 +367,7 @@ static void defaults(wise_scenario *s)
     s->dt = 1e-3;
     s->rtol = 1e-8;
     s->atol = 1e-9;
+    s->max_step = wise_run_def_default().max_step; /* 0.05 s */
     s->output_rate = 20.0;
     s->integrator = WISE_INTEGRATOR_RK4;
     s->mass = 0.0;

@@ -18,6 +18,7 @@ struct wise_scenario {
     char name[64], title[160];
     /* [run] */
     double t_end, dt, rtol, atol, output_rate;
+    double max_step; /* RK45's largest step, s (wise_run_def.max_step) */
     int integrator;
     /* [craft] */
     double mass;               /* kg; 0: the craft's design mass */

@@ -460,6 +460,7 @@ wise_status wise_scenario_run(const wise_scenario *sc, const char *csv, int over
     rd.dt = sc->dt;
     rd.rtol = sc->rtol;
     rd.atol = sc->atol;
+    rd.max_step = sc->max_step;
     rd.schedule = sched;
     rd.events = sc->events;
     rd.nevents = sc->nevents;
