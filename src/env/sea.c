@@ -331,6 +331,24 @@ static half_rule halve(int n, double size)
     return h;
 }
 
+/* The lanes' sums added into the moments. */
+static void lane_totals(double acc[15][SUM_LANES], wise_sea_moments *m)
+{
+    double sum[15];
+    int k, l;
+    for (k = 0; k < 15; k++) {
+        sum[k] = acc[k][0];
+        for (l = 1; l < SUM_LANES; l++) sum[k] += acc[k][l];
+    }
+    m->elevation = sum[0];
+    m->elevation_along = sum[1];
+    m->elevation_across = sum[2];
+    m->velocity = (wise_vec3){sum[3], sum[4], sum[5]};
+    m->velocity_along = (wise_vec3){sum[6], sum[7], sum[8]};
+    m->velocity_across = (wise_vec3){sum[9], sum[10], sum[11]};
+    m->acceleration = (wise_vec3){sum[12], sum[13], sum[14]};
+}
+
 /* The moments of one patch (wise_sea_patch_fn's contract), CHUNK waves at a time: their phases
  * at the centre and at the rule's offsets in the table's turns, their sines, the rule's factors
  * and the sums, each of SUM_LANES lanes summing its own share, the lanes added in order at the
@@ -346,13 +364,13 @@ static void patch_moments(const sea_ctx *s, double t, const wise_sea_patch *p, w
     const half_rule hs = halve(p->along, p->length), hr = halve(p->across, p->width);
     const double ax = p->ax, ay = p->ay, bx = p->bx, by = p->by, x = p->x, y = p->y;
     /* rows: 0 the centre's phase, 1 and 2 the pairs along, 3 and 4 the pairs across */
-    double u[ANGLES][CHUNK], sn[ANGLES][CHUNK], cs[ANGLES][CHUNK], acc[15][SUM_LANES], sum[15];
+    double u[ANGLES][CHUNK], sn[ANGLES][CHUNK], cs[ANGLES][CHUNK], acc[15][SUM_LANES];
     const double *ca0 = hs.pairs > 0 ? cs[1] : zero, *ca1 = hs.pairs > 1 ? cs[2] : zero,
                  *sa0 = hs.pairs > 0 ? sn[1] : zero, *sa1 = hs.pairs > 1 ? sn[2] : zero,
                  *cb0 = hr.pairs > 0 ? cs[3] : zero, *cb1 = hr.pairs > 1 ? cs[4] : zero,
                  *sb0 = hr.pairs > 0 ? sn[3] : zero, *sb1 = hr.pairs > 1 ? sn[4] : zero;
     wise_sea_moments m = wise_sea_moments_default();
-    int q, i, l, k, r;
+    int q, i, l, r;
     memset(acc, 0, sizeof acc);
     for (q = 0; q < st; q += CHUNK) {
         for (i = 0; i < CHUNK; i++) {
@@ -404,17 +422,7 @@ static void patch_moments(const sea_ctx *s, double t, const wise_sea_patch *p, w
                 acc[14][l] += aa[j] * rP;
             }
     }
-    for (k = 0; k < 15; k++) {
-        sum[k] = acc[k][0];
-        for (l = 1; l < SUM_LANES; l++) sum[k] += acc[k][l];
-    }
-    m.elevation = sum[0];
-    m.elevation_along = sum[1];
-    m.elevation_across = sum[2];
-    m.velocity = (wise_vec3){sum[3], sum[4], sum[5]};
-    m.velocity_along = (wise_vec3){sum[6], sum[7], sum[8]};
-    m.velocity_across = (wise_vec3){sum[9], sum[10], sum[11]};
-    m.acceleration = (wise_vec3){sum[12], sum[13], sum[14]};
+    lane_totals(acc, &m);
     memcpy(out, &m, out->size < sizeof m ? out->size : sizeof m); /* the caller's size kept */
 }
 
@@ -458,9 +466,9 @@ static void craft_moments(const sea_ctx *s, double t, int n, const wise_sea_patc
     /* the seven phases (U), the hull's cosines and sines at its centre (c0, s0), along (ca0, sa0,
      * ca1, sa1) and across (cb, sb); the wing's cosines at its centre, along and across */
     double c0[CHUNK], s0[CHUNK], ca0[CHUNK], sa0[CHUNK], ca1[CHUNK], sa1[CHUNK], cb[CHUNK], sb[CHUNK], wc[CHUNK],
-        wa[CHUNK], wb[CHUNK], U[7][CHUNK], acc[15][SUM_LANES], accw[SUM_LANES], sum[15];
+        wa[CHUNK], wb[CHUNK], U[7][CHUNK], acc[15][SUM_LANES], accw[SUM_LANES];
     wise_sea_moments mw = wise_sea_moments_default(), m = wise_sea_moments_default();
-    int q, i, l, k;
+    int q, i, l;
     memset(acc, 0, sizeof acc);
     memset(accw, 0, sizeof accw);
     for (q = 0; q < st; q += CHUNK) {
@@ -499,6 +507,8 @@ static void craft_moments(const sea_ctx *s, double t, int n, const wise_sea_patc
                              K = hr.moment2[0] * sb[e], Fw = ws.weight2[0] * wa[e], Hw = wr.weight2[0] * wb[e];
                 const double FH = F * H, GH = G * H, FK = F * K, ct = c0[e], sT = s0[e];
                 const double rP = ct * FH, iP = sT * FH, rS = -(sT * GH), iS = ct * GH, rR = -(sT * FK), iR = ct * FK;
+                /* patch_moments' fifteen terms, written out again: one static inline function for
+                 * both made this loop about 30 % slower (bench_sea, gcc 12 -O2) */
                 accw[l] += a[j] * (wc[e] * (Fw * Hw));
                 acc[0][l] += a[j] * rP;
                 acc[1][l] += a[j] * rS;
@@ -517,19 +527,9 @@ static void craft_moments(const sea_ctx *s, double t, int n, const wise_sea_patc
                 acc[14][l] += aa[j] * rP;
             }
     }
-    for (k = 0; k < 15; k++) {
-        sum[k] = acc[k][0];
-        for (l = 1; l < SUM_LANES; l++) sum[k] += acc[k][l];
-    }
     mw.elevation = accw[0];
     for (l = 1; l < SUM_LANES; l++) mw.elevation += accw[l];
-    m.elevation = sum[0];
-    m.elevation_along = sum[1];
-    m.elevation_across = sum[2];
-    m.velocity = (wise_vec3){sum[3], sum[4], sum[5]};
-    m.velocity_along = (wise_vec3){sum[6], sum[7], sum[8]};
-    m.velocity_across = (wise_vec3){sum[9], sum[10], sum[11]};
-    m.acceleration = (wise_vec3){sum[12], sum[13], sum[14]};
+    lane_totals(acc, &m);
     memcpy(&out[0], &mw, out[0].size < sizeof mw ? out[0].size : sizeof mw); /* the callers' sizes kept */
     if (n > 1) memcpy(&out[1], &m, out[1].size < sizeof m ? out[1].size : sizeof m);
 }
